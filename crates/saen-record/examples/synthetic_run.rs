@@ -7,9 +7,14 @@ mod synthetic;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let record = args.next().unwrap_or_else(|| "synthetic.mcap".to_string());
-    let plots = args.next().unwrap_or_else(|| "synthetic-plots".to_string());
-    let cycles = args.next().and_then(|c| c.parse().ok()).unwrap_or(800);
+    // Output paths are explicit: a default would drop generated files into the work tree.
+    let (Some(record), Some(plots)) = (args.next(), args.next()) else {
+        return Err("usage: synthetic_run <record.mcap> <plots-dir> [cycles]".into());
+    };
+    let cycles = match args.next() {
+        Some(c) => c.parse().map_err(|e| format!("cycles `{c}`: {e}"))?,
+        None => 800,
+    };
     synthetic::Synthetic::new(cycles).write(
         record.as_ref(),
         saen_record::RecordConfig::default(),
