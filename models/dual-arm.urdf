@@ -192,10 +192,10 @@
     </inertial>
   </link>
   <joint name="left_thumb_opp" type="revolute">
-    <origin xyz="0.045 -0.065 -0.01" rpy="0 0 0"/>
+    <origin xyz="0.078 -0.055 -0.032" rpy="0 0 0"/>
     <parent link="left_palm"/>
     <child link="left_thumb_base"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="0.914 -0.393 0.097"/>
     <limit lower="0" upper="1.6" effort="2" velocity="4"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
@@ -215,11 +215,11 @@
     </collision>
   </link>
   <joint name="left_thumb_cmc" type="revolute">
-    <origin xyz="0 0 0" rpy="1 0 -0.7"/>
+    <origin xyz="0 0 0" rpy="-0.155 -0.206 -0.604"/>
     <parent link="left_thumb_base"/>
     <child link="left_thumb_metacarpal"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-0.3" upper="1" effort="2" velocity="4"/>
+    <axis xyz="0 0 -1"/>
+    <limit lower="-0.8" upper="0.8" effort="2" velocity="4"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
   <link name="left_thumb_proximal">
@@ -775,10 +775,10 @@
     </inertial>
   </link>
   <joint name="right_thumb_opp" type="revolute">
-    <origin xyz="0.045 0.065 -0.01" rpy="0 0 0"/>
+    <origin xyz="0.078 0.055 -0.032" rpy="0 0 0"/>
     <parent link="right_palm"/>
     <child link="right_thumb_base"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="-0.914 -0.393 -0.097"/>
     <limit lower="0" upper="1.6" effort="2" velocity="4"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
@@ -798,11 +798,11 @@
     </collision>
   </link>
   <joint name="right_thumb_cmc" type="revolute">
-    <origin xyz="0 0 0" rpy="-1 0 0.7"/>
+    <origin xyz="0 0 0" rpy="0.155 -0.206 0.604"/>
     <parent link="right_thumb_base"/>
     <child link="right_thumb_metacarpal"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-0.3" upper="1" effort="2" velocity="4"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.8" upper="0.8" effort="2" velocity="4"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
   <link name="right_thumb_proximal">

@@ -33,6 +33,33 @@ SEGMENTS = ("proximal", "middle", "distal")
 THUMB_SEGMENTS = ("metacarpal", "proximal", "distal")
 THUMB_LENGTHS = (0.085, 0.060, 0.050)
 THUMB_RADIUS = 0.016
+# The thumb (right hand; the left mirrors y). Four joints, as the seed's:
+# opp turns the whole thumb about `opp_axis` (palm frame) from beside the
+# palm to under it; cmc swings the metacarpal about its own z (across the
+# palm); mcp and ip flex the proximal and distal segments about their y.
+# cmc's axis is perpendicular to the flexion axes, so opp and cmc together
+# can point the flexion plane, and with it the distal pad's normal, in any
+# direction: the pad can face the forefinger's and middle finger's pads
+# (the old design flexed all three joints about parallel axes and could
+# not). `rpy` is the thumb frame at opp = 0 relative to the palm. The values
+# come from a search over the reachability test's grips (docs/hand-description.md).
+THUMB = {
+    "base": (0.078, 0.055, -0.032),       # under the palm's radial side, 2 mm below its face
+    "opp_axis": (-0.914, -0.393, -0.097),  # mostly along the palm, tilted toward the wrist's radial side
+    "rpy": (0.155, -0.206, 0.604),         # at opp = 0 the thumb points forward and 35 deg radially
+    "limits": ((0.0, 1.6), (-0.8, 0.8), (0.0, 1.2), (0.0, 1.4)),
+}
+
+
+def thumb_design():
+    """THUMB, or a design under study given as JSON in SAEN_THUMB."""
+    text = os.environ.get("SAEN_THUMB")
+    if not text:
+        return THUMB
+    import json
+    t = dict(THUMB)
+    t.update(json.loads(text))
+    return t
 PALM_SIZE = (0.200, 0.170, 0.060)  # x (length), y (width), z (thickness)
 DIP_RATIO = 0.8  # distal joint = 0.8 * middle joint (coupled, URDF mimic)
 
@@ -181,25 +208,24 @@ def add_hand(u, jp, lp, side, palm_joint, mount_parent=None, mount_xyz=(0, 0, 0)
     if mount_parent is not None:
         u.joint(jp + "hand_mount", "fixed", mount_parent, palm, xyz=mount_xyz)
     hinge_x = 0.06
-    # Thumb: opposition about the palm's long axis, then three flexion joints.
-    # The thumb frame is yawed 0.7 rad toward the thumb side and rolled -1.0 rad
-    # about its own axis so that its pad can face the index and middle pads: a
-    # search over pad-to-pad postures gave normal alignment -0.97 (index) and
-    # -0.96 (middle); with the index near mid-range flexion, -0.86 / -0.90.
-    # SAEN_THUMB_RPY / SAEN_THUMB_BASE override these for design studies.
+    # Thumb: see THUMB above for the axes and why.
+    t = thumb_design()
     tb = lp + "thumb_base"
     u.empty_link(tb, 0.02)
-    tbx, tby, tbz = (float(x) for x in os.environ.get("SAEN_THUMB_BASE", "0.045 0.065 -0.01").split())
-    u.joint(jp + "thumb_opp", "revolute", palm, tb, xyz=(tbx, s * tby, tbz),
-            axis=(-s, 0, 0), limit=(0.0, 1.6, THUMB_SERVO["effort"], THUMB_SERVO["velocity"]),
-            damping=0.01)
+    bx, by, bz = t["base"]
+    ox, oy, oz = t["opp_axis"]
+    u.joint(jp + "thumb_opp", "revolute", palm, tb, xyz=(bx, s * by, bz),
+            axis=(ox * s, oy, oz * s), limit=(*t["limits"][0], THUMB_SERVO["effort"],
+                                              THUMB_SERVO["velocity"]), damping=0.01)
     prev = tb
-    rpy = tuple(float(x) for x in os.environ.get("SAEN_THUMB_RPY", "-1.0 0 0.7").split())
-    rpy = (rpy[0] * s, rpy[1], rpy[2] * s)
+    roll, pitch, yaw = t["rpy"]
+    rpy = (roll * s, pitch, yaw * s)
     offset = 0.0
     masses = (0.13, 0.08, 0.05)
     joints = ("cmc", "mcp", "ip")
-    limits = ((-0.3, 1.0), (0.0, 1.2), (0.0, 1.4))
+    # cmc swings the thumb across the palm (about the metacarpal's own z);
+    # mcp and ip flex it (about y), as on the fingers.
+    axes = ((0, 0, s), (0, 1, 0), (0, 1, 0))
     segs = []
     for k, seg in enumerate(THUMB_SEGMENTS):
         link = lp + "thumb_" + seg
@@ -208,9 +234,9 @@ def add_hand(u, jp, lp, side, palm_joint, mount_parent=None, mount_xyz=(0, 0, 0)
         m = masses[k]
         u.link(link, m, (length / 2, 0, 0), cylinder_inertia(m, r, length),
                [capsule_along_x(length, r)])
-        lo, hi = limits[k]
+        lo, hi = t["limits"][k + 1]
         u.joint(jp + "thumb_" + joints[k], "revolute", prev, link, xyz=(offset, 0, 0),
-                rpy=rpy if k == 0 else (0, 0, 0), axis=(0, 1, 0),
+                rpy=rpy if k == 0 else (0, 0, 0), axis=axes[k],
                 limit=(lo, hi, THUMB_SERVO["effort"], THUMB_SERVO["velocity"]), damping=0.01)
         segs.append((seg, link, length, r))
         prev = link

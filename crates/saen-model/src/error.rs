@@ -124,6 +124,14 @@ pub enum ModelError {
         /// A close link name.
         suggestion: Option<String>,
     },
+    /// A DOF name not in the model.
+    #[error("unknown DOF `{name}`{}", suggest(suggestion))]
+    UnknownDof {
+        /// What was asked for.
+        name: String,
+        /// A close DOF name.
+        suggestion: Option<String>,
+    },
     /// A location name not in the hand description.
     #[error("unknown location `{name}`{}", suggest(suggestion))]
     UnknownLocation {

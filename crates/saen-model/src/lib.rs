@@ -46,7 +46,7 @@
 pub mod config;
 mod error;
 pub mod hand;
-mod kinematics;
+pub mod kinematics;
 mod robot;
 pub mod shipped;
 mod tree;
@@ -55,6 +55,7 @@ pub mod workload;
 
 pub use error::{Element, KinematicsError, ModelError, Problem};
 pub use hand::{HandDescription, Location};
+pub use kinematics::facing::{Facing, FacingMeasure, FacingPosture};
 pub use kinematics::{BodyPoint, Kinematics};
 pub use robot::{Robot, RobotOrigin};
 pub use tree::{

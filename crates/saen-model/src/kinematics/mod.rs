@@ -5,6 +5,7 @@
 //! Jacobians are read without allocating. All poses and vectors are in the
 //! *base frame* (the root link's frame).
 
+pub mod facing;
 mod forward;
 mod jacobian;
 mod point;

@@ -7,5 +7,6 @@ mod kinematics;
 mod reference_k;
 mod shipped;
 mod taxels;
+mod thumb;
 mod tree;
 mod urdf_errors;
