@@ -38,9 +38,14 @@ pub(crate) fn ring_centre(s: &ScissorsSpec, side: f64) -> Point3<f64> {
 pub(crate) fn half_parts(s: &ScissorsSpec, side: f64) -> Vec<Part> {
     let z = side * 0.5 * s.thickness;
     let ring = ring_centre(s, side);
+    let radius = if side > 0.0 {
+        s.ring_radius
+    } else {
+        s.ring_b_radius
+    };
     // The handle runs from the pivot toward the ring, stopping at the ring.
     let reach = ring.coords.xy().norm();
-    let handle_len = (reach - s.ring_radius).max(s.thickness);
+    let handle_len = (reach - radius).max(s.thickness);
     let dir = ring.coords.xy() / reach.max(1e-12);
     let yaw = dir.y.atan2(dir.x);
     let mut parts = vec![
@@ -62,7 +67,7 @@ pub(crate) fn half_parts(s: &ScissorsSpec, side: f64) -> Vec<Part> {
             ),
         },
     ];
-    let rc = s.ring_radius + s.ring_rod;
+    let rc = radius + s.ring_rod;
     let chord = 2.0 * rc * (PI / RING_SEGMENTS as f64).sin();
     for k in 0..RING_SEGMENTS {
         let phi = 2.0 * PI * (k as f64 + 0.5) / RING_SEGMENTS as f64;

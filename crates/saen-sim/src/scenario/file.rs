@@ -41,12 +41,14 @@
 //! length }`, `cylinder = { radius, length }` (capsules and cylinders along
 //! the part's z; a capsule's length is its cylindrical part), each with an
 //! optional `pose`. Scissors keys (all optional): `blade_length`,
-//! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_offset`, `ring_rod`,
+//! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_b_radius`, `ring_offset`, `ring_rod`,
 //! `half_mass`, `angle_limits`, `initial_angle`, `edge_offset`,
 //! `pivot_damping`. `action = "fit"` (scissors onto the hand): `object`,
 //! `ring_a`, `ring_b` (locations), `blades_toward` (world, default
-//! `[1, 0, 0]`), `ring_damping` (N·m·s/rad, default 0.01), `ring_inset` (m below the
-//! surface, default 0). `action = "attach"` (a ball joint): `object`,
+//! `[1, 0, 0]`), `hold` (s the operator holds them still before letting go,
+//! default 0.5), `ring_inset` (m below the surface, default 0), `ring_b_inset`
+//! (ring `b`'s, default `ring_inset`; negative: outside the surface, e.g. between
+//! two fingers in one ring). `action = "attach"` (a ball joint): `object`,
 //! `point` (object frame, default origin), `link` (robot link), `damping`
 //! (N·m·s/rad, default 0), `hinge = [x, y, z]` (world axis: a hinge
 //! instead of a ball joint), `weld = true` (no free axis). Paper: `width`, `height`, `plane_tolerance`,
@@ -174,12 +176,14 @@ fn opt(t: &TableReader<'_>, key: &'static str, default: f64) -> f64 {
 fn scissors(t: &TableReader<'_>) -> ScissorsSpec {
     let d = ScissorsSpec::default();
     let limits = t.get("angle_limits").and_then(|v| v.numbers::<2>());
+    let ring_radius = opt(t, "ring_radius", d.ring_radius);
     ScissorsSpec {
         blade_length: opt(t, "blade_length", d.blade_length),
         blade_width: opt(t, "blade_width", d.blade_width),
         thickness: opt(t, "thickness", d.thickness),
         handle_length: opt(t, "handle_length", d.handle_length),
-        ring_radius: opt(t, "ring_radius", d.ring_radius),
+        ring_radius,
+        ring_b_radius: opt(t, "ring_b_radius", ring_radius),
         ring_offset: opt(t, "ring_offset", d.ring_offset),
         ring_rod: opt(t, "ring_rod", d.ring_rod),
         half_mass: opt(t, "half_mass", d.half_mass),
@@ -308,21 +312,22 @@ fn operator_step(t: &TableReader<'_>) -> Option<OperatorStep> {
             let toward = t
                 .get("blades_toward")
                 .map_or(Some(Vector3::x()), |v| v.vec3());
-            let ring_damping = t
-                .get("ring_damping")
-                .and_then(|v| v.non_negative())
-                .unwrap_or(0.01);
+            let hold = t.get("hold").and_then(|v| v.non_negative()).unwrap_or(0.5);
             let ring_inset = t
                 .get("ring_inset")
                 .and_then(|v| v.non_negative())
                 .unwrap_or(0.0);
+            let ring_b_inset = t
+                .get("ring_b_inset")
+                .and_then(|v| v.f64())
+                .unwrap_or(ring_inset);
             Some(Action::Fit {
                 object: object?.to_string(),
                 ring_a: ring_a?.to_string(),
                 ring_b: ring_b?.to_string(),
                 blades_toward: toward?,
-                ring_damping,
-                ring_inset,
+                hold,
+                ring_inset: [ring_inset, ring_b_inset],
             })
         }
         Some("attach") => {

@@ -56,8 +56,11 @@ pub struct ScissorsSpec {
     pub thickness: f64,
     /// Handle length from the pivot to the ring centre (m).
     pub handle_length: f64,
-    /// Inner radius of the finger rings (m).
+    /// Inner radius of half `a`'s finger ring (m).
     pub ring_radius: f64,
+    /// Inner radius of half `b`'s finger ring (m): larger than `a`'s when it
+    /// takes two fingers (the seed's forefinger and middle finger).
+    pub ring_b_radius: f64,
     /// Sideways offset of each ring centre from its blade's line, away from
     /// the other half (m): the bent handles of real scissors, which keep the
     /// rings (and the fingers in them) apart when the blades are closed.
@@ -85,6 +88,7 @@ impl Default for ScissorsSpec {
             thickness: 0.004,
             handle_length: 0.09,
             ring_radius: 0.022,
+            ring_b_radius: 0.022,
             ring_offset: 0.0,
             ring_rod: 0.004,
             half_mass: 0.05,

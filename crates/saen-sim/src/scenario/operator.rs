@@ -48,16 +48,15 @@ pub enum Action {
         /// Probe radius (m).
         radius: f64,
     },
-    /// Fits a pair of scissors onto the hand: puts it so that the centre of
+    /// Threads a pair of scissors onto the hand, as the seed's operator
+    /// slipped the fingers through the rings: puts it so that the centre of
     /// `blade_a`'s finger ring is at location `ring_a` and `blade_b`'s at
-    /// `ring_b` (each `ring_inset` below the surface), opened to match their distance, blades pointing as close to
-    /// `blades_toward` (world) as the rings allow, and joins each ring to its
-    /// finger link with a ball joint at that point.
-    ///
-    /// This stands for the seed's operator slipping the fingers through the
-    /// rings: the finger can turn in its ring but not slip out of it. saen's
-    /// fingers are capsules, and threading them through rings that then stay
-    /// on under cutting motions is not modelled; the joints are that model.
+    /// `ring_b` (each `ring_inset` below the surface), the rings' axis along
+    /// `ring_a`'s finger segment (so the fingers pass through them), opened
+    /// to match the rings' distance across that axis, blades pointing as
+    /// close to `blades_toward` (world) as the rings allow; holds it still
+    /// there for `hold` seconds and lets go. Nothing joins scissors and hand:
+    /// from then on only contact and friction keep them on the fingers.
     Fit {
         /// Object name (a `scissors` object).
         object: String,
@@ -67,14 +66,13 @@ pub enum Action {
         ring_b: String,
         /// Direction the blades should point (world, need not be unit).
         blades_toward: nalgebra::Vector3<f64>,
-        /// Viscous friction of each ring turning on its finger
-        /// (N·m·s/rad, about every axis): a snug ring's friction, without
-        /// which the scissors swing freely about the line between the rings.
-        ring_damping: f64,
-        /// Depth of the ring centres below the locations' surface points,
-        /// along their inward normals (m): a finger's radius puts the ring
-        /// centre on the finger's axis.
-        ring_inset: f64,
+        /// How long the operator holds the scissors still before letting go (s).
+        hold: f64,
+        /// Depth of ring `a`'s and ring `b`'s centres below their locations'
+        /// surface points, along the inward normals (m): a finger's radius
+        /// puts the ring centre on the finger's axis; a negative depth puts
+        /// it outside the surface (between two fingers sharing one ring).
+        ring_inset: [f64; 2],
     },
     /// Seats an object in the hand: joins the point `point` of the object
     /// (its frame; the object's first body) to robot link `link` with a ball

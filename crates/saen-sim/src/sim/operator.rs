@@ -83,14 +83,9 @@ impl Sim {
                 ring_a,
                 ring_b,
                 blades_toward,
-                ring_damping,
+                hold,
                 ring_inset,
-            } => self.fit_scissors(
-                object,
-                [ring_a, ring_b],
-                blades_toward,
-                [*ring_damping, *ring_inset],
-            )?,
+            } => self.fit_scissors(object, [ring_a, ring_b], blades_toward, *hold, *ring_inset)?,
             Action::Attach {
                 object,
                 point,
@@ -109,7 +104,7 @@ impl Sim {
 
     /// Moves object `i` to its hold pose; `teleport` sets the pose at once
     /// (and zeroes velocities), otherwise it is the next kinematic target.
-    fn place(&mut self, i: usize, teleport: bool) -> Result<(), SimError> {
+    pub(crate) fn place(&mut self, i: usize, teleport: bool) -> Result<(), SimError> {
         let Some(hold) = self.objects[i].hold.clone() else {
             return Ok(());
         };
