@@ -18,6 +18,7 @@
 //! converts types, releases the GIL while simulating and turns saen's
 //! errors into Python exceptions carrying saen's message.
 
+mod args;
 mod check;
 mod error;
 mod event;

@@ -12,6 +12,9 @@ use saen_model::{BodyPoint, Kinematics, Robot};
 
 use crate::error::saen_err;
 
+/// A point's pose: position (3,) and rotation (3, 3), base frame.
+type Pose<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
+
 /// A robot: `Model("right-hand")`, `Model("left-hand-arm")`,
 /// `Model("dual-arm")` or a path to a `.urdf` / `.hand.toml`.
 ///
@@ -162,7 +165,7 @@ impl Model {
         at: Option<&str>,
         link: Option<&str>,
         point: Option<[f64; 3]>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    ) -> PyResult<Pose<'py>> {
         let bp = self.body_point(at, link, point)?;
         let kin = self.kinematics(q)?;
         let pose = kin.point_pose(&bp);

@@ -6,14 +6,13 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use nalgebra::{Matrix3, Point3, Rotation3, Vector3};
+use nalgebra::Point3;
 use pyo3::exceptions::{PyIndexError, PyValueError};
 use pyo3::prelude::*;
 use saen_task::file::load_task;
-use saen_task::{
-    Gain, OrientationGoal, PointReference, PositionGoal, StateId, TaskError, TaskSettings,
-};
+use saen_task::{PointReference, PositionGoal, StateId, TaskError, TaskSettings};
 
+use crate::args::{self, gain, vec3};
 use crate::error::{file_err, saen_err};
 use crate::event::{self, ErrorSlot, EventSpec, Spec};
 use crate::model::Model;
@@ -88,7 +87,7 @@ impl Recipe {
 
 enum Source {
     File(PathBuf),
-    Built(Recipe),
+    Built(Box<Recipe>),
 }
 
 /// A task: a network of States (SAEN), from a file (`saen.load`) or a
@@ -184,75 +183,6 @@ pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<Task> {
         Err(TaskError::File { diagnostics }) => Err(file_err(py, &diagnostics)),
         Err(e) => Err(saen_err(e)),
     }
-}
-
-fn gain(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Gain> {
-    if let Ok(k) = v.extract::<f64>() {
-        return finite6(name, [k; 6]).map(Gain::Diagonal);
-    }
-    if let Ok(d) = v.extract::<[f64; 6]>() {
-        return finite6(name, d).map(Gain::Diagonal);
-    }
-    let m: [[f64; 6]; 6] = v.extract().map_err(|_| {
-        PyValueError::new_err(format!("{name}: a number, 6 numbers or 6 rows of 6"))
-    })?;
-    for row in &m {
-        finite6(name, *row)?;
-    }
-    Ok(Gain::Full(Box::new(m)))
-}
-
-fn finite6(name: &str, v: [f64; 6]) -> PyResult<[f64; 6]> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(v)
-    } else {
-        Err(PyValueError::new_err(format!("{name} must be finite")))
-    }
-}
-
-fn weight(v: Option<&Bound<'_, PyAny>>) -> PyResult<Option<[f64; 6]>> {
-    let Some(v) = v else { return Ok(None) };
-    let w = match v.extract::<f64>() {
-        Ok(k) => [k; 6],
-        Err(_) => v.extract::<[f64; 6]>()?,
-    };
-    if w.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
-        return Err(PyValueError::new_err("weights must be finite and ≥ 0"));
-    }
-    Ok(Some(w))
-}
-
-fn vec3(name: &str, v: [f64; 3]) -> PyResult<Vector3<f64>> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(Vector3::from(v))
-    } else {
-        Err(PyValueError::new_err(format!("{name} must be finite")))
-    }
-}
-
-fn orientation(v: Option<&Bound<'_, PyAny>>) -> PyResult<OrientationGoal> {
-    let Some(v) = v else {
-        return Ok(OrientationGoal::Free);
-    };
-    if let Ok(s) = v.extract::<String>() {
-        return match s.as_str() {
-            "free" => Ok(OrientationGoal::Free),
-            "hold" => Ok(OrientationGoal::Hold),
-            _ => Err(PyValueError::new_err(
-                "orientation: \"free\", \"hold\" or a 3×3 rotation (rows, base frame)",
-            )),
-        };
-    }
-    let rows: [[f64; 3]; 3] = v.extract()?;
-    let m = Matrix3::from_fn(|r, c| rows[r][c]);
-    let orthonormal =
-        (m.transpose() * m - Matrix3::identity()).norm() < 1e-6 && m.determinant() > 0.0;
-    if !orthonormal {
-        return Err(PyValueError::new_err(
-            "orientation: the matrix is not a rotation",
-        ));
-    }
-    Ok(OrientationGoal::To(Rotation3::from_matrix_unchecked(m)))
 }
 
 /// Writes a task State by State, like `saen_task::TaskBuilder` (and the
@@ -420,12 +350,12 @@ impl TaskBuilder {
         }
         let reference = PointReference::Position {
             goal,
-            orientation: self::orientation(orientation)?,
+            orientation: args::orientation(orientation)?,
             end_velocity: vec3("end_velocity", end_velocity.unwrap_or([0.0; 3]))?,
             duration,
             kp: kp.map(|k| gain("kp", k)).transpose()?,
         };
-        let w = self::weight(weight)?;
+        let w = args::weight(weight)?;
         let at = self.at(at, point);
         self.push(state, at, reference, w)
     }
@@ -455,7 +385,7 @@ impl TaskBuilder {
             angular: angular.map(|v| vec3("angular", v)).transpose()?,
             ramp,
         };
-        let w = self::weight(weight)?;
+        let w = args::weight(weight)?;
         let at = self.at(at, point);
         self.push(state, at, reference, w)
     }
@@ -474,7 +404,7 @@ impl TaskBuilder {
         weight: Option<&Bound<'_, PyAny>>,
         point: Option<[f64; 3]>,
     ) -> PyResult<()> {
-        if !force.is_finite() || !(duration.is_finite() && duration >= 0.0) {
+        if !(force.is_finite() && duration.is_finite() && duration >= 0.0) {
             return Err(PyValueError::new_err(
                 "force must be finite and duration ≥ 0",
             ));
@@ -484,7 +414,7 @@ impl TaskBuilder {
             duration,
             kf: kf.map(|k| gain("kf", k)).transpose()?,
         };
-        let w = self::weight(weight)?;
+        let w = args::weight(weight)?;
         let at = self.at(at, point);
         self.push(state, at, reference, w)
     }
@@ -539,6 +469,6 @@ impl TaskBuilder {
                 .collect(),
             start,
         };
-        Ok(Task::describe(Source::Built(recipe), &task))
+        Ok(Task::describe(Source::Built(Box::new(recipe)), &task))
     }
 }
