@@ -11,13 +11,13 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use saen_record::RecordSummary;
-use saen_sim::{Scenario, Sim, SimConfig, SimPlant};
+use saen_sim::{Scenario, ScenarioError, Sim, SimConfig, SimPlant};
 use saen_task::plant::Plant;
 use saen_task::runner::{CycleOutcome, RunEnd, Runner, RunnerOptions};
 use saen_task::{ForceReading, LocationIx};
 use saen_touch::SensorConfig;
 
-use crate::error::saen_err;
+use crate::error::{file_err, saen_err};
 use crate::event::ErrorSlot;
 use crate::record_run::Recording;
 use crate::task::Task;
@@ -302,7 +302,11 @@ pub fn run(
     let task = task.get().instantiate(py, &slot)?;
     let scenario_path = scenario.or_else(|| task.scenario.clone());
     let scenario = match &scenario_path {
-        Some(p) => Scenario::load(p).map_err(saen_err)?,
+        Some(p) => match Scenario::load(p) {
+            Ok(s) => s,
+            Err(ScenarioError::Config { diagnostics }) => return Err(file_err(py, &diagnostics)),
+            Err(e) => return Err(saen_err(e)),
+        },
         None => Scenario::robot_only(task.robot.name()),
     };
     let sim = Sim::new(&task.robot, &scenario, SimConfig::default()).map_err(saen_err)?;

@@ -93,3 +93,12 @@ def test_builder_task_describes_itself():
     assert t.states == ["reach", "done"] and t.robot == "right-hand"
     assert t.locations[:3] == ["index.tip", "thumb.distal.front", "palm.center"]
     assert t.scenario is None
+
+
+def test_bad_scenario_file_raises_with_positions(tmp_path):
+    bad = tmp_path / "bad.scenario.toml"
+    bad.write_text('robot = "left-hand-arm"\nobjectz = 1\n')
+    with pytest.raises(saen.TaskFileError) as info:
+        saen.run(TASKS / "scissors.toml", scenario=bad, until=0.1)
+    assert f"{bad}:2:1" in str(info.value)
+    assert 2 in [d.line for d in info.value.diagnostics]
