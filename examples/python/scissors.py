@@ -18,10 +18,12 @@ import saen
 
 TASKS = Path(__file__).resolve().parents[2] / "tasks"
 
-# Thumb tip and forefinger pad move together along the pinch line (m/s).
-CLOSE_THUMB = (0.0143, 0.0020, -0.0039)
-CLOSE_INDEX = (-0.0143, -0.0020, 0.0039)
+# Closing: the thumb's pad moves down, forefinger and middle finger up (m/s).
+CLOSE_THUMB = (0.0, 0.0, -0.010)
+CLOSE_FINGERS = (0.0, 0.0, 0.005)
 STILL = (0.0, 0.0, 0.0)
+# The hand on its side, thumb up: the wrist frame turned −90° about x.
+ON_ITS_SIDE = ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, -1.0, 0.0))
 
 
 def neg(v: tuple[float, float, float]) -> tuple[float, float, float]:
@@ -35,54 +37,56 @@ def scissors_task() -> saen.Task:
     b.settings(kp=8.0)
     initial = b.state("initial", "1 initial: hold the posture while the servos settle")
     setup = b.state("setup", "2 setup: 9 position points bring the hand into the cutting posture")
-    wait = b.state("wait", "3 wait: hold the posture; the operator fits the scissors and touches the little fingertip")
-    hold = b.state("hold", "4 hold: wrist fixed, forefinger and thumb keep the rings where they are")
-    close = b.state("close", "5 close: thumb tip and forefinger pad move together along the pinch line")
-    open_ = b.state("open", "6 open: the velocities inverted, until both fingers are back at the open end")
-    move = b.state("move", "7 move: the wrist moves the open scissors 2 cm forward along the cut")
+    wait = b.state("wait", "3 wait: hold the posture; the operator threads the scissors on and touches the little fingertip")
+    hold = b.state("hold", "4 hold: wrist fixed; forefinger and middle finger spread apart inside ring b until it presses the forefinger's outer side")
+    close = b.state("close", "5 close: the thumb moves down, forefinger and middle finger up; the other fingers and the wrist stay still")
+    open_ = b.state("open", "6 open: the velocities inverted, until the thumb is 16 mm up (the open end) with the ring still pressing the forefinger")
+    move = b.state("move", "7 move: the wrist moves the open scissors 2 cm forward along the blades")
 
     b.on(initial, saen.TimeUp(0.3), setup)
 
     posture = {
-        "palm.center": (0.625, 0.0, 0.6321),
-        "thumb.tip": (0.7236, -0.0602, 0.5363),
-        "index.distal.front": (0.7578, -0.0554, 0.5269),
-        "index.tip": (0.7586, -0.0553, 0.5009),
-        "index.middle.radial": (0.7814, -0.0672, 0.5655),
-        "middle.tip": (0.9007, -0.02, 0.5655),
-        "ring.tip": (0.8856, 0.02, 0.5715),
-        "little.tip": (0.8438, 0.06, 0.5888),
+        "palm.center": (0.625, -0.03, 0.6621),
+        "thumb.tip": (0.7443, -0.0572, 0.7905),
+        "thumb.distal.front": (0.7241, -0.0383, 0.7833),
+        "index.tip": (0.7920, -0.1724, 0.7221),
+        "index.middle.radial": (0.7667, -0.1072, 0.7371),
+        "middle.tip": (0.8028, -0.1873, 0.6821),
+        "ring.tip": (0.6529, -0.0982, 0.6421),
+        "little.tip": (0.6565, -0.0772, 0.6021),
     }
-    b.position(setup, "wrist", to=(0.525, 0.0, 0.6621), orientation="hold", duration=1.5)
+    b.position(setup, "wrist", to=(0.525, 0.0, 0.6621), orientation=ON_ITS_SIDE, duration=1.5)
     for at, to in posture.items():
         b.position(setup, at, to=to, duration=1.5)
     b.on(setup, saen.TimeUp(2.0), wait)
 
     b.on(wait, saen.ReachedToForce("little.tip", 0.5), hold)
 
-    b.position(hold, "wrist", by=STILL, orientation="hold", duration=0.3)
-    b.position(hold, "index.distal.front", by=STILL, duration=0.3)
-    b.position(hold, "thumb.tip", by=STILL, duration=0.3)
-    b.on(hold, saen.TimeUp(0.3), close)
+    b.position(hold, "wrist", by=STILL, orientation="hold", duration=0.5)
+    b.position(hold, "index.proximal.radial", by=(0.0, 0.0, 0.004), duration=0.8)
+    b.position(hold, "middle.proximal.ulnar", by=(0.0, 0.0, -0.004), duration=0.8)
+    b.on(hold, saen.ReachedToForce("index.proximal.radial", 0.5), close)
+    b.on(hold, saen.TimeUp(2.0), close)  # not in the seed: go on without scissors
 
-    for state, thumb, index in ((close, CLOSE_THUMB, CLOSE_INDEX),
-                                (open_, neg(CLOSE_THUMB), neg(CLOSE_INDEX))):
-        b.velocity(state, "thumb.tip", thumb, ramp=0.1)
-        b.velocity(state, "index.distal.front", index, ramp=0.1)
+    for state, thumb, fingers in ((close, CLOSE_THUMB, CLOSE_FINGERS),
+                                  (open_, neg(CLOSE_THUMB), neg(CLOSE_FINGERS))):
+        b.velocity(state, "thumb.distal.front", thumb, ramp=0.1)
+        b.velocity(state, "index.proximal.radial", fingers, ramp=0.1)
+        b.velocity(state, "middle.proximal.ulnar", fingers, ramp=0.1)
         b.velocity(state, "wrist", STILL, angular=STILL)
-        for tip in ("middle.tip", "ring.tip", "little.tip"):
+        for tip in ("ring.tip", "little.tip"):
             b.velocity(state, tip, STILL)
-    b.on(close, saen.ReachedToForce("index.distal.front", 1.0), open_)
-    b.on(close, saen.ReachedToForce("thumb.distal.front", 1.0), open_)
+    b.on(close, saen.ReachedToForce("thumb.distal.front", 12.0), open_)
+    b.on(close, saen.ReachedToForce("index.distal.front", 12.0), open_)
     b.on(close, saen.TimeUp(4.0), open_)  # not in the seed: never hang
     back = saen.All([
-        saen.ReachedToPosition("thumb.tip", by=(-0.0210, -0.0030, 0.0058), tolerance=0.004),
-        saen.ReachedToPosition("index.distal.front", by=(0.0210, 0.0030, -0.0058), tolerance=0.004),
+        saen.ReachedToPosition("thumb.distal.front", by=(0.0, 0.0, 0.016), tolerance=0.004),
+        saen.ReachedToForce("index.proximal.radial", 0.3),
     ])
     b.on(open_, back, move)
     b.on(open_, saen.TimeUp(4.0), move)
 
-    b.velocity(move, "wrist", (-0.0189, -0.0037, -0.0054), angular=STILL, ramp=0.1)
+    b.velocity(move, "wrist", (0.02, 0.0, 0.0), angular=STILL, ramp=0.1)
     b.on(move, saen.TimeUp(1.0), hold)
     return b.build(initial)
 
