@@ -37,7 +37,8 @@
 //! every collision shape as cube/sphere/cylinder primitives posed in the `world` frame, z up; a
 //! capsule is a cylinder and two spheres), both decimated ([`RecordConfig`]). saen's own
 //! channels are `/joint_states`, `/saen/transitions`, `/saen/control`, `/saen/touch`,
-//! `/saen/objects` and `/saen/metrics` ([`schema`] lists topics, fields and units). The URDF is
+//! `/saen/objects`, `/saen/metrics`, `/saen/contacts` (every contact on the hand, base frame,
+//! and whether covered skin sensed it) and `/saen/operator` ([`schema`] lists topics, fields and units). The URDF is
 //! stored as metadata `saen.robot` and attachment `robot.urdf`; the run's States, DOF names,
 //! force thresholds and scenario shapes as metadata `saen.run` ([`RunHeader`]).
 //!
@@ -84,11 +85,12 @@ pub use info::{
 };
 pub use plot::{plot, plot_record};
 pub use read::{
-    BodySample, ChannelStats, ControlSample, ForceSample, JointAngle, JointSample, MetricSample,
-    ObjectsSample, PointSample, Record, RecordEnd, TouchSample, TransitionSample,
+    BodySample, ChannelStats, ContactPointSample, ContactsSample, ControlSample, ForceSample,
+    JointAngle, JointSample, MetricSample, ObjectsSample, OperatorSample, PointSample, Record,
+    RecordEnd, TouchSample, TransitionSample,
 };
 pub use watch::ForceWatch;
 pub use write::{
-    BodyPose, Cycle, ObjectJoint, PointKind, PointShare, RecordConfig, RecordSummary, RunRecorder,
-    TransitionEvent, WORLD_FRAME,
+    BodyPose, ContactSample, Cycle, ObjectJoint, OperatorEvent, PointKind, PointShare,
+    RecordConfig, RecordSummary, RunRecorder, TransitionEvent, WORLD_FRAME,
 };

@@ -4,7 +4,7 @@
 use saen_task::plant::{Actuation as PlantActuation, Plant, PlantError};
 use saen_touch::{ContactLoad, Scan, SensorConfig, SimulatedSensor, TouchError, TouchSource};
 
-use crate::{Actuation, Sim};
+use crate::{Actuation, ContactTally, HandContact, MAX_HAND_CONTACTS, Sim};
 
 /// A [`Sim`] as a task runner's plant: joints and commands in DOF order,
 /// contact forces on every link turned into taxel pressures by a
@@ -14,6 +14,9 @@ pub struct SimPlant {
     sensor: Option<SimulatedSensor>,
     loads: Vec<ContactLoad>,
     actuation: Vec<PlantActuation>,
+    hand: Vec<HandContact>,
+    dropped: usize,
+    tally: ContactTally,
 }
 
 impl std::fmt::Debug for SimPlant {
@@ -42,11 +45,15 @@ impl SimPlant {
                 Actuation::Effort => PlantActuation::Effort,
             })
             .collect();
+        let links = sim.robot().model.links().len();
         let mut plant = Self {
             sim,
             sensor,
             loads: Vec::new(),
             actuation,
+            hand: Vec::with_capacity(MAX_HAND_CONTACTS),
+            dropped: 0,
+            tally: ContactTally::new(links),
         };
         plant.sense_contacts();
         Ok(plant)
@@ -62,8 +69,54 @@ impl SimPlant {
         &mut self.sim
     }
 
+    /// Every contact on the hand after the last control period (base frame),
+    /// at most [`MAX_HAND_CONTACTS`], with whether covered skin sensed it.
+    pub fn hand_contacts(&self) -> &[HandContact] {
+        &self.hand
+    }
+
+    /// Contacts after the last control period beyond [`MAX_HAND_CONTACTS`]
+    /// (not in [`hand_contacts`](Self::hand_contacts)).
+    pub fn hand_contacts_dropped(&self) -> usize {
+        self.dropped
+    }
+
+    /// What each link felt over the run (cycles touched, on bare skin, peak forces).
+    pub fn contact_tally(&self) -> &ContactTally {
+        &self.tally
+    }
+
+    /// Lists the contacts on the hand in the base frame and counts them.
+    fn list_contacts(&mut self) {
+        self.hand.clear();
+        self.dropped = 0;
+        let base_inv = self.sim.base_pose().inverse();
+        let mapper = self.sensor.as_ref().map(SimulatedSensor::mapper);
+        let links = self.sim.robot().model.link_ids();
+        for (link, lc) in links.zip(self.sim.link_contacts()) {
+            if lc.points.is_empty() {
+                continue;
+            }
+            let Some(world) = self.sim.link_pose(link) else {
+                continue;
+            };
+            let in_base = base_inv * world;
+            for p in &lc.points {
+                if self.hand.len() == MAX_HAND_CONTACTS {
+                    self.dropped += 1;
+                    continue;
+                }
+                let taxel = mapper.and_then(|m| m.covering(link, &p.point));
+                self.hand
+                    .push(HandContact::in_base(link, &in_base, p, taxel));
+            }
+        }
+        self.tally.add_cycle(&self.hand);
+    }
+
     /// Hands the latest contacts to the touch sensor.
     fn sense_contacts(&mut self) {
+        self.list_contacts();
         let Some(sensor) = self.sensor.as_mut() else {
             return;
         };

@@ -136,6 +136,30 @@ impl ContactMapper {
         self.sigma
     }
 
+    /// The taxel nearest to a contact point when the point lies on covered
+    /// skin of `link` (the rule of step 1 above: within `1.1·reach + 0.5 mm`
+    /// of some taxel of that link); `None` on bare skin, on a link without
+    /// taxels, or for a non-finite point. [`press`](Self::press) senses
+    /// exactly the contacts this accepts.
+    pub fn covering(&self, link: LinkId, point: &Point3<f64>) -> Option<usize> {
+        if !point.coords.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let mut nearest = None;
+        let mut best = f64::INFINITY;
+        let mut covered = false;
+        for &i in self.by_link.of(link) {
+            let i = i as usize;
+            let d2 = (self.position[i] - point).norm_squared();
+            covered |= d2 <= self.reach2[i];
+            if d2 < best {
+                best = d2;
+                nearest = Some(i);
+            }
+        }
+        nearest.filter(|_| covered)
+    }
+
     /// Adds the pressure of one contact to `pressure` (Pa, one per taxel;
     /// must have [`len`](Self::len) entries, or nothing is added). Non-finite
     /// contacts are ignored.

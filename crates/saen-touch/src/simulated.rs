@@ -59,6 +59,12 @@ impl SimulatedSensor {
         })
     }
 
+    /// The contact-to-taxel mapping (to ask whether a contact lies on
+    /// covered skin: [`ContactMapper::covering`]).
+    pub fn mapper(&self) -> &ContactMapper {
+        &self.mapper
+    }
+
     /// The settings.
     pub fn config(&self) -> &SensorConfig {
         self.effects.config()

@@ -14,8 +14,9 @@ use mcap::read::{ChunkFlattener, Options};
 use mcap::records::Record as McapRecord;
 
 pub use samples::{
-    BodySample, ControlSample, ForceSample, JointAngle, JointSample, MetricSample, ObjectsSample,
-    PointSample, TouchSample, TransitionSample,
+    BodySample, ContactPointSample, ContactsSample, ControlSample, ForceSample, JointAngle,
+    JointSample, MetricSample, ObjectsSample, OperatorSample, PointSample, TouchSample,
+    TransitionSample,
 };
 
 use crate::schema::{self, META_END, META_ROBOT, META_RUN, URDF_ATTACHMENT};
@@ -82,6 +83,10 @@ pub struct Record {
     pub transitions: Vec<TransitionSample>,
     /// `/saen/metrics`.
     pub metrics: Vec<MetricSample>,
+    /// `/saen/contacts`.
+    pub contacts: Vec<ContactsSample>,
+    /// `/saen/operator`.
+    pub operator: Vec<OperatorSample>,
     /// Channels in id order, with message counts.
     pub channels: Vec<ChannelStats>,
     /// Messages that did not decode (none in a file written by this crate).
@@ -163,6 +168,8 @@ impl Record {
             objects: r.objects,
             transitions: r.transitions,
             metrics: r.metrics,
+            contacts: r.contacts,
+            operator: r.operator,
             channels: r.channels,
             undecoded: r.undecoded,
             end,
@@ -228,6 +235,8 @@ struct Reading {
     objects: Vec<ObjectsSample>,
     transitions: Vec<TransitionSample>,
     metrics: Vec<MetricSample>,
+    contacts: Vec<ContactsSample>,
+    operator: Vec<OperatorSample>,
     undecoded: u64,
     last_ns: u64,
 }
@@ -309,6 +318,8 @@ impl Reading {
             schema::OBJECTS => push(&mut self.objects, data),
             schema::TRANSITIONS => push(&mut self.transitions, data),
             schema::METRICS => push(&mut self.metrics, data),
+            schema::CONTACTS => push(&mut self.contacts, data),
+            schema::OPERATOR => push(&mut self.operator, data),
             _ => true,
         };
         if !ok {

@@ -151,3 +151,47 @@ pub struct MetricSample {
     #[serde(deserialize_with = "nan_if_null")]
     pub value: f64,
 }
+
+/// One contact of `/saen/contacts` (base frame).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ContactPointSample {
+    /// Robot link touched.
+    pub link: String,
+    /// Contact point (m), base frame.
+    #[serde(deserialize_with = "nan_array")]
+    pub point: [f64; 3],
+    /// Outward unit normal, base frame.
+    #[serde(deserialize_with = "nan_array")]
+    pub normal: [f64; 3],
+    /// Normal force (N).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub force: f64,
+    /// Whether covered skin sensed it.
+    pub sensed: bool,
+    /// The nearest taxel when sensed.
+    pub taxel: Option<usize>,
+    /// The body touching the link.
+    pub other: String,
+}
+
+/// `/saen/contacts`: the contacts on the hand after one cycle.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ContactsSample {
+    /// Simulated time (s).
+    pub t: f64,
+    /// The contacts.
+    pub contacts: Vec<ContactPointSample>,
+    /// Contacts beyond the recorder's cap, not listed.
+    pub dropped: usize,
+}
+
+/// `/saen/operator`: one step of the scripted operator.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct OperatorSample {
+    /// Simulated time (s).
+    pub t: f64,
+    /// `place`, `press`, `fit`, `attach` or `remove`.
+    pub action: String,
+    /// The object acted on (for `press`: the hand location).
+    pub object: String,
+}

@@ -33,6 +33,10 @@ pub const TOUCH: &str = "/saen/touch";
 pub const OBJECTS: &str = "/saen/objects";
 /// Topic of scenario metrics (`saen.Metric`).
 pub const METRICS: &str = "/saen/metrics";
+/// Topic of every contact on the hand (`saen.Contacts`), base frame.
+pub const CONTACTS: &str = "/saen/contacts";
+/// Topic of the scripted operator's actions (`saen.OperatorAction`).
+pub const OPERATOR: &str = "/saen/operator";
 
 /// Metadata record holding the [`RunHeader`](crate::RunHeader) (key `header`, JSON).
 pub const META_RUN: &str = "saen.run";
@@ -96,6 +100,16 @@ pub fn channels() -> Vec<ChannelSpec> {
             topic: METRICS,
             schema_name: "saen.Metric",
             schema: saen::metric(),
+        },
+        ChannelSpec {
+            topic: CONTACTS,
+            schema_name: "saen.Contacts",
+            schema: saen::contacts(),
+        },
+        ChannelSpec {
+            topic: OPERATOR,
+            schema_name: "saen.OperatorAction",
+            schema: saen::operator(),
         },
     ]
 }

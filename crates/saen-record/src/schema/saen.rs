@@ -159,3 +159,48 @@ pub(super) fn metric() -> Value {
         &["t", "name", "value"],
     )
 }
+
+/// `saen.Contacts` on `/saen/contacts`.
+pub(super) fn contacts() -> Value {
+    let vec3 = |d: &str| json!({ "type": "array", "items": { "type": "number" }, "minItems": 3, "maxItems": 3, "description": d });
+    let contact = object(
+        "saen.Contact",
+        "one contact point on the hand, in the robot's base frame",
+        json!({
+            "link": string("robot link touched"),
+            "point": vec3("contact point (m), base frame"),
+            "normal": vec3("outward unit normal of the link's surface there, base frame"),
+            "force": num("normal force pressing on the link (N)"),
+            "sensed": { "type": "boolean", "description": "true when the point lies on covered skin (the touch sensor's taxels took its force); false on bare skin" },
+            "taxel": { "type": ["integer", "null"], "description": "index of the nearest taxel when sensed, else null" },
+            "other": string("the body touching the link (`table`, `scissors/blade_a`, a link name)")
+        }),
+        &[
+            "link", "point", "normal", "force", "sensed", "taxel", "other",
+        ],
+    );
+    object(
+        "saen.Contacts",
+        "every contact on the hand after the cycle's physics step (a cycle without contacts after one with writes an empty list)",
+        json!({
+            "t": t(),
+            "contacts": { "type": "array", "items": contact },
+            "dropped": { "type": "integer", "description": "contacts beyond the recorder's cap, not listed" }
+        }),
+        &["t", "contacts", "dropped"],
+    )
+}
+
+/// `saen.OperatorAction` on `/saen/operator`.
+pub(super) fn operator() -> Value {
+    object(
+        "saen.OperatorAction",
+        "a step of the scenario's scripted operator, when it was carried out",
+        json!({
+            "t": t(),
+            "action": { "type": "string", "enum": ["place", "press", "fit", "attach", "remove"] },
+            "object": string("the object acted on (for `press`: the hand location pressed)")
+        }),
+        &["t", "action", "object"],
+    )
+}

@@ -6,7 +6,7 @@
 use nalgebra::{IsometryMatrix3, UnitQuaternion};
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
-use super::sample::{BodyPose, ObjectJoint, PointShare};
+use super::sample::{BodyPose, ContactSample, ObjectJoint, PointShare};
 use crate::ForceWatch;
 
 /// A sequence produced on demand by a closure, so that no `Vec` is built to serialize it.
@@ -173,4 +173,26 @@ pub(crate) struct MetricMsg<'a> {
     pub(crate) t: f64,
     pub(crate) name: &'a str,
     pub(crate) value: f64,
+}
+
+/// `/saen/contacts`: the contacts come from a closure, so that the caller
+/// builds no list of them.
+pub(crate) struct ContactsMsg<F> {
+    pub(crate) t: f64,
+    pub(crate) contacts: Seq<F>,
+    pub(crate) dropped: usize,
+}
+
+impl<'a, F, I> Serialize for ContactsMsg<F>
+where
+    F: Fn() -> I,
+    I: Iterator<Item = ContactSample<'a>>,
+{
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(3))?;
+        m.serialize_entry("t", &self.t)?;
+        m.serialize_entry("contacts", &self.contacts)?;
+        m.serialize_entry("dropped", &self.dropped)?;
+        m.end()
+    }
 }

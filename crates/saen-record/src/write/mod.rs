@@ -28,13 +28,16 @@ use serde::Serialize;
 pub use foxglove::WORLD_FRAME;
 #[allow(unused_imports)]
 pub(crate) use foxglove::{finger_index, finger_of, hand_links};
-pub use sample::{BodyPose, Cycle, ObjectJoint, PointKind, PointShare, TransitionEvent};
+pub use sample::{
+    BodyPose, ContactSample, Cycle, ObjectJoint, OperatorEvent, PointKind, PointShare,
+    TransitionEvent,
+};
 
 use crate::info::{PoseRecord, RunHeader};
 use crate::schema::{self, META_END, META_ROBOT, META_RUN, URDF_ATTACHMENT};
 use crate::{ForceWatch, RecordError, RunInfo};
 use foxglove::{FrameTransformsMsg, SceneModel, ScenePoses, SceneUpdateMsg};
-use json::{ControlMsg, JointStateMsg, MetricMsg, ObjectsMsg, Time, TouchMsg};
+use json::{ContactsMsg, ControlMsg, JointStateMsg, MetricMsg, ObjectsMsg, Time, TouchMsg};
 use sink::Sink;
 
 /// How a record is written.
@@ -94,6 +97,8 @@ struct Ids {
     touch: u16,
     objects: u16,
     metrics: u16,
+    contacts: u16,
+    operator: u16,
 }
 
 /// Writes one run into an MCAP file.
@@ -112,6 +117,8 @@ pub struct RunRecorder {
     non_finite_cycles: u64,
     last_ns: u64,
     started: Instant,
+    /// Whether the last `/saen/contacts` message listed any contact.
+    contacts_open: bool,
 }
 
 /// Simulated seconds as MCAP log time (ns). A non-finite or negative time, or one before the
@@ -194,9 +201,11 @@ impl RunRecorder {
             touch,
             objects,
             metrics,
+            contacts,
+            operator,
         ] = ids[..]
         else {
-            unreachable!("schema::channels lists eight channels")
+            unreachable!("schema::channels lists ten channels")
         };
         sink.flush_chunk()?;
         let scene_model = SceneModel::new(&info.robot, &info.objects);
@@ -212,6 +221,8 @@ impl RunRecorder {
                 touch,
                 objects,
                 metrics,
+                contacts,
+                operator,
             },
             buf: Vec::with_capacity(64 * 1024),
             kin: Kinematics::new(Arc::clone(&info.robot.model)),
@@ -224,6 +235,7 @@ impl RunRecorder {
             non_finite_cycles: 0,
             last_ns: 0,
             started: Instant::now(),
+            contacts_open: false,
         })
     }
 
@@ -388,6 +400,57 @@ impl RunRecorder {
             schema::METRICS,
             ns,
             &msg,
+        )
+    }
+
+    /// Records the contacts on the hand on `/saen/contacts` (base frame): written when there
+    /// are any, and once with an empty list when they end, so a viewer never shows a stale
+    /// contact. `contacts` yields them (called once to look and once to write, so that
+    /// nothing is collected: allocation-free); `dropped` counts contacts beyond the caller's
+    /// cap that are not listed.
+    pub fn contacts<'a, F, I>(
+        &mut self,
+        t: f64,
+        contacts: F,
+        dropped: usize,
+    ) -> Result<(), RecordError>
+    where
+        F: Fn() -> I,
+        I: Iterator<Item = ContactSample<'a>>,
+    {
+        let any = contacts().next().is_some() || dropped > 0;
+        if !any && !self.contacts_open {
+            return Ok(());
+        }
+        self.contacts_open = any;
+        let ns = to_ns(t, self.last_ns);
+        self.last_ns = ns;
+        let msg = ContactsMsg {
+            t,
+            contacts: json::Seq(contacts),
+            dropped,
+        };
+        emit(
+            &mut self.buf,
+            &mut self.sink,
+            self.ids.contacts,
+            schema::CONTACTS,
+            ns,
+            &msg,
+        )
+    }
+
+    /// Records a step of the scripted operator on `/saen/operator`.
+    pub fn operator(&mut self, event: &OperatorEvent<'_>) -> Result<(), RecordError> {
+        let ns = to_ns(event.t, self.last_ns);
+        self.last_ns = ns;
+        emit(
+            &mut self.buf,
+            &mut self.sink,
+            self.ids.operator,
+            schema::OPERATOR,
+            ns,
+            event,
         )
     }
 

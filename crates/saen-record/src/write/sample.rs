@@ -92,3 +92,33 @@ pub struct ObjectJoint<'a> {
     /// Angle (rad).
     pub angle: f64,
 }
+
+/// One contact on the hand, in the robot's base frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContactSample<'a> {
+    /// Robot link touched.
+    pub link: &'a str,
+    /// Contact point (m), base frame.
+    pub point: [f64; 3],
+    /// Outward unit normal of the link's surface at the point, base frame.
+    pub normal: [f64; 3],
+    /// Normal force pressing on the link (N).
+    pub force: f64,
+    /// Whether the point lies on covered skin (taxels took its force).
+    pub sensed: bool,
+    /// The nearest taxel when sensed.
+    pub taxel: Option<usize>,
+    /// The body touching the link.
+    pub other: &'a str,
+}
+
+/// A step of the scripted operator, when it was carried out.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OperatorEvent<'a> {
+    /// Simulated time (s).
+    pub t: f64,
+    /// `place`, `press`, `fit`, `attach` or `remove`.
+    pub action: &'a str,
+    /// The object acted on (for `press`: the hand location pressed).
+    pub object: &'a str,
+}

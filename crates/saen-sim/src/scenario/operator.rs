@@ -101,6 +101,32 @@ pub enum Action {
     },
 }
 
+impl Action {
+    /// The action's name as in scenario files (`place`, `press`, `fit`,
+    /// `attach`, `remove`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Action::Place { .. } => "place",
+            Action::Press { .. } => "press",
+            Action::Fit { .. } => "fit",
+            Action::Attach { .. } => "attach",
+            Action::Remove { .. } => "remove",
+        }
+    }
+
+    /// What it acts on: the object's name, or for `press` the hand
+    /// location pressed.
+    pub fn target(&self) -> &str {
+        match self {
+            Action::Place { object, .. }
+            | Action::Fit { object, .. }
+            | Action::Attach { object, .. }
+            | Action::Remove { object } => object,
+            Action::Press { location, .. } => location,
+        }
+    }
+}
+
 /// The joint an `attach` step makes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Seat {

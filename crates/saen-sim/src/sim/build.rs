@@ -77,6 +77,7 @@ impl Sim {
                     done: false,
                 })
                 .collect(),
+            operator_log: Vec::with_capacity(scenario.operator.len()),
             probes: Vec::new(),
             probe_count: 0,
             steps: 0,

@@ -61,6 +61,16 @@ pub(crate) struct PendingStep {
     pub done: bool,
 }
 
+/// A step of the scripted operator that was carried out: when, and which
+/// step of [`Scenario::operator`](crate::Scenario::operator).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OperatorDone {
+    /// Simulated time at which it was carried out (s).
+    pub t: f64,
+    /// Index of the step in the scenario's operator script.
+    pub step: usize,
+}
+
 /// The operator's pressing fingertip while it presses.
 #[derive(Debug, Clone)]
 pub(crate) struct Probe {
@@ -90,6 +100,8 @@ pub struct Sim {
     pub(crate) body_index: HashMap<RigidBodyHandle, BodyId>,
     pub(crate) objects: Vec<ObjectState>,
     pub(crate) operator: Vec<PendingStep>,
+    /// Steps carried out, in order (each fires once: capacity = steps).
+    pub(crate) operator_log: Vec<OperatorDone>,
     pub(crate) probes: Vec<Probe>,
     pub(crate) probe_count: usize,
     pub(crate) steps: u64,

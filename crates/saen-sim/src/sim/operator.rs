@@ -35,6 +35,16 @@ impl Sim {
         }
     }
 
+    /// The operator's steps carried out so far, in order.
+    pub fn operator_log(&self) -> &[super::OperatorDone] {
+        &self.operator_log
+    }
+
+    /// Step `i` of the operator's script.
+    pub fn operator_step(&self, i: usize) -> Option<&crate::scenario::OperatorStep> {
+        self.operator.get(i).map(|p| &p.step)
+    }
+
     pub(crate) fn run_operator(&mut self) -> Result<(), SimError> {
         let t = self.time();
         for i in 0..self.operator.len() {
@@ -48,6 +58,8 @@ impl Sim {
             };
             if due {
                 self.operator[i].done = true;
+                // Each step fires once, so the log never outgrows its capacity.
+                self.operator_log.push(super::OperatorDone { t, step: i });
                 let action = self.operator[i].step.action.clone();
                 self.perform(&action)?;
             }

@@ -147,7 +147,8 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             failure.as_deref(),
             plant.time(),
             wall_s,
-            &metrics
+            &metrics,
+            &saen_sim::contact_summary(&plant),
         )
     );
     if let Some(s) = &record_summary {

@@ -4,8 +4,8 @@ use std::path::Path;
 
 use miette::{Result, miette};
 use saen_record::{
-    BodyPose, Cycle, ObjectJoint, PointKind, PointShare, RecordConfig, RecordSummary, RunInfo,
-    RunRecorder, TransitionEvent,
+    BodyPose, ContactSample, Cycle, ObjectJoint, OperatorEvent, PointKind, PointShare,
+    RecordConfig, RecordSummary, RunInfo, RunRecorder, TransitionEvent,
 };
 use saen_sim::{Scenario, SimPlant};
 use saen_task::runner::Runner;
@@ -16,6 +16,7 @@ use super::metrics::Watched;
 pub struct Recording {
     rec: RunRecorder,
     objects_every: u64,
+    operator_written: usize,
 }
 
 fn err(e: impl std::fmt::Display) -> miette::Report {
@@ -30,7 +31,11 @@ impl Recording {
         let config = RecordConfig::default();
         let objects_every = u64::from(config.transforms_every.max(1));
         let rec = RunRecorder::create(path, &info, config).map_err(err)?;
-        Ok(Self { rec, objects_every })
+        Ok(Self {
+            rec,
+            objects_every,
+            operator_written: 0,
+        })
     }
 
     /// Records the cycle just run: objects (decimated), joints, control,
@@ -124,6 +129,38 @@ impl Recording {
                 .map_err(err)?;
         }
         *written = runner.trace().len();
+        self.contacts_and_operator(t, plant)
+    }
+
+    /// `/saen/contacts` (every contact on the hand, base frame) and `/saen/operator`.
+    fn contacts_and_operator(&mut self, t: f64, plant: &SimPlant) -> Result<()> {
+        let sim = plant.sim();
+        let (links, bodies) = (sim.robot().model.links(), sim.bodies());
+        let contacts = || {
+            plant.hand_contacts().iter().map(|c| ContactSample {
+                link: links.get(c.link.index()).map_or("", |l| l.name.as_str()),
+                point: c.point.coords.into(),
+                normal: c.normal.into_inner().into(),
+                force: c.force,
+                sensed: c.sensed(),
+                taxel: c.taxel,
+                other: bodies.get(c.other.0).map_or("", |b| b.name.as_str()),
+            })
+        };
+        self.rec
+            .contacts(t, contacts, plant.hand_contacts_dropped())
+            .map_err(err)?;
+        for done in &sim.operator_log()[self.operator_written..] {
+            if let Some(step) = sim.operator_step(done.step) {
+                let event = OperatorEvent {
+                    t: done.t,
+                    action: step.action.name(),
+                    object: step.action.target(),
+                };
+                self.rec.operator(&event).map_err(err)?;
+            }
+        }
+        self.operator_written = sim.operator_log().len();
         Ok(())
     }
 

@@ -14,6 +14,7 @@ pub fn text(
     sim_s: f64,
     wall_s: f64,
     metrics: &Metrics,
+    contacts: &str,
 ) -> String {
     let task = runner.task();
     let name = |s: saen_task::StateId| task.state(s).name.as_str();
@@ -64,6 +65,7 @@ pub fn text(
     for (n, v) in &metrics.last {
         let _ = writeln!(out, "{n}: {v:.4}");
     }
+    out.push_str(contacts);
     let how = match (end, failure) {
         (_, Some(e)) => format!("stopped by an error: {e}"),
         (RunEnd::Terminal(s), _) => format!("reached terminal state `{}`", name(*s)),
