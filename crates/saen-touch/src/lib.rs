@@ -55,6 +55,7 @@
 
 #![warn(missing_docs)]
 
+mod bare;
 mod by_link;
 pub mod config;
 mod contact;
@@ -70,6 +71,7 @@ mod simulated;
 mod source;
 pub mod workload;
 
+pub use bare::{BareSkin, bare_skin};
 pub use config::TouchConfig;
 pub use contact::{ContactLoad, ContactMapper, Pressed};
 pub use effects::{Effects, Fault, SensorConfig};

@@ -33,6 +33,7 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode> {
                 t.robot.model.dof(),
                 warnings.items.len()
             );
+            print!("{}", bare_skin_listing(&t.robot));
             Ok(ExitCode::SUCCESS)
         }
         Err(TaskError::File { diagnostics }) => {
@@ -51,4 +52,29 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode> {
         }
         Err(e) => Err(miette!("{e}")),
     }
+}
+
+/// Where the task's robot has no taxels: contacts there are not sensed, and
+/// a force event can never see them.
+fn bare_skin_listing(robot: &saen_model::Robot) -> String {
+    let bare = saen_touch::bare_skin(robot);
+    if bare.is_empty() {
+        return String::new();
+    }
+    let mut out = format!(
+        "bare skin on {} (no taxels: contacts there are not sensed):\n",
+        robot.name()
+    );
+    let whole: Vec<&str> = bare
+        .iter()
+        .filter(|b| b.whole())
+        .map(|b| b.part.as_str())
+        .collect();
+    if !whole.is_empty() {
+        out.push_str(&format!("  whole links: {}\n", whole.join(", ")));
+    }
+    for b in bare.iter().filter(|b| !b.whole()) {
+        out.push_str(&format!("  {}\n", b.describe()));
+    }
+    out
 }

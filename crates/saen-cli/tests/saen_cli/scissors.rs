@@ -42,6 +42,33 @@ fn issue_7_scissors_first_transitions_and_first_stroke() {
     // The pivot swung during that stroke: from open (> 25°) to closed (≤ 5°).
     let (min, max) = pivot_range(&rec, rec.transitions[4].t, rec.transitions[5].t);
     assert!(max >= 25.0 && min <= 5.0, "pivot {min:.1}°..{max:.1}°");
+    // Issue 10: the operator's steps are on `/saen/operator`, 0.2 s and 0.8 s
+    // after `wait` began, and the probe's press on the little fingertip is a
+    // sensed contact on `/saen/contacts`.
+    let wait = rec.transitions[2].t;
+    let ops: Vec<(&str, &str)> = rec
+        .operator
+        .iter()
+        .map(|o| (o.action.as_str(), o.object.as_str()))
+        .collect();
+    assert_eq!(ops, [("fit", "scissors"), ("press", "little.tip")]);
+    assert!(
+        (rec.operator[0].t - wait - 0.2).abs() < 0.011,
+        "{:?}",
+        rec.operator
+    );
+    assert!(
+        (rec.operator[1].t - wait - 0.8).abs() < 0.011,
+        "{:?}",
+        rec.operator
+    );
+    let probe = rec
+        .contacts
+        .iter()
+        .flat_map(|s| &s.contacts)
+        .filter(|c| c.link == "little_distal" && c.other.starts_with("operator/probe"));
+    assert!(probe.clone().count() > 10);
+    assert!(probe.clone().all(|c| c.sensed && c.taxel.is_some()));
 }
 
 /// Pivot angle range (degrees) between two times.

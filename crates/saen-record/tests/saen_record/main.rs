@@ -2,6 +2,7 @@
 //! files, finalization on drop, plots.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod contacts;
 mod finalize;
 mod info;
 mod plot;
