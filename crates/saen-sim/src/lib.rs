@@ -32,6 +32,10 @@
 //!   springs (a 10 N press sinks ~0.1 mm), friction per material, and per
 //!   link the contact points, outward normals and normal forces in the link
 //!   frame, from the solver's impulses: what `saen-touch` turns into taxels.
+//!   [`SimPlant::hand_contacts`] lists them in the robot's base frame with
+//!   whether covered skin sensed each ([`HandContact`]), and
+//!   [`SimPlant::contact_tally`] counts per link how often the hand was
+//!   touched on bare skin — what run records and the run summary show.
 //! * **Scenarios** ([`scenario`]): the environment, objects (boxes, spheres,
 //!   capsules, cylinders, compounds, scissors on a pivot, paper that records
 //!   cuts, soft sponges), initial poses, and a scripted operator (place,

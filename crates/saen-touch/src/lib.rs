@@ -14,7 +14,9 @@
 //!   sensor's driver;
 //! - **contacts to pressure** ([`ContactMapper`], [`ContactLoad`]): how
 //!   contact forces from physics become taxel pressures, spread through the
-//!   skin;
+//!   skin, and whether a contact point lies on covered skin at all
+//!   ([`ContactMapper::covering`]; [`bare_skin`] lists where a hand has no
+//!   taxels);
 //! - **skin and sensor effects** ([`SensorConfig`], [`effects`]): spread,
 //!   noise, quantization, saturation, dead and stuck taxels, scan delay —
 //!   each switchable, all deterministic from a seed;
