@@ -32,6 +32,10 @@
 //!   springs (a 10 N press sinks ~0.1 mm), friction per material, and per
 //!   link the contact points, outward normals and normal forces in the link
 //!   frame, from the solver's impulses: what `saen-touch` turns into taxels.
+//!   [`SimPlant::hand_contacts`] lists them in the robot's base frame with
+//!   whether covered skin sensed each ([`HandContact`]), and
+//!   [`SimPlant::contact_tally`] counts per link how often the hand was
+//!   touched on bare skin — what run records and the run summary show.
 //! * **Scenarios** ([`scenario`]): the environment, objects (boxes, spheres,
 //!   capsules, cylinders, compounds, scissors on a pivot, paper that records
 //!   cuts, soft sponges), initial poses, and a scripted operator (place,
@@ -64,6 +68,7 @@ mod config;
 mod contacts;
 mod convert;
 mod error;
+mod hand_contacts;
 mod hooks;
 pub mod objects;
 mod plant;
@@ -75,7 +80,8 @@ mod task_plant;
 pub use config::{ContactConfig, ServoConfig, SimConfig};
 pub use contacts::{ContactPoint, LinkContacts};
 pub use error::{ScenarioError, SimError};
+pub use hand_contacts::{ContactTally, HandContact, LinkTally, MAX_HAND_CONTACTS, contact_summary};
 pub use plant::{Actuation, AttachmentError};
 pub use scenario::Scenario;
-pub use sim::{BodyId, BodyInfo, BodyKind, ObjectJoint, Sim};
+pub use sim::{BodyId, BodyInfo, BodyKind, ObjectJoint, OperatorDone, Sim};
 pub use task_plant::SimPlant;

@@ -14,7 +14,9 @@
 //!   sensor's driver;
 //! - **contacts to pressure** ([`ContactMapper`], [`ContactLoad`]): how
 //!   contact forces from physics become taxel pressures, spread through the
-//!   skin;
+//!   skin, and whether a contact point lies on covered skin at all
+//!   ([`ContactMapper::covering`]; [`bare_skin`] lists where a hand has no
+//!   taxels);
 //! - **skin and sensor effects** ([`SensorConfig`], [`effects`]): spread,
 //!   noise, quantization, saturation, dead and stuck taxels, scan delay —
 //!   each switchable, all deterministic from a seed;
@@ -55,6 +57,7 @@
 
 #![warn(missing_docs)]
 
+mod bare;
 mod by_link;
 pub mod config;
 mod contact;
@@ -70,6 +73,7 @@ mod simulated;
 mod source;
 pub mod workload;
 
+pub use bare::{BareSkin, bare_skin};
 pub use config::TouchConfig;
 pub use contact::{ContactLoad, ContactMapper, Pressed};
 pub use effects::{Effects, Fault, SensorConfig};

@@ -1,4 +1,4 @@
-//! Issue 7: the seed's scissors task (`tasks/scissors.toml`) in the simulator.
+//! Issues 7 and 10: the seed's scissors task (`tasks/scissors.toml`) in the simulator.
 
 use crate::common::{run_recorded, saen};
 
@@ -65,4 +65,32 @@ fn issue_10_scissors_threaded_by_contact_hold_ends_on_force() {
         .sum::<f64>()
         .sqrt();
     assert!(d < 0.03, "the scissors moved {d:.3} m");
+    // Issue 10: the operator's steps are on `/saen/operator`, 0.2 s and 0.9 s
+    // after `wait` began, and the probe's press on the little fingertip is a
+    // sensed contact on `/saen/contacts`.
+    let wait = rec.transitions[2].t;
+    let ops: Vec<(&str, &str)> = rec
+        .operator
+        .iter()
+        .map(|o| (o.action.as_str(), o.object.as_str()))
+        .collect();
+    assert_eq!(ops, [("fit", "scissors"), ("press", "little.tip")]);
+    assert!(
+        (rec.operator[0].t - wait - 0.2).abs() < 0.011,
+        "{:?}",
+        rec.operator
+    );
+    assert!(
+        (rec.operator[1].t - wait - 0.9).abs() < 0.011,
+        "{:?}",
+        rec.operator
+    );
+    let probe = rec
+        .contacts
+        .iter()
+        .flat_map(|s| &s.contacts)
+        .filter(|c| c.link == "little_distal" && c.other.starts_with("operator/probe"));
+    assert!(probe.clone().count() > 10);
+    assert!(probe.clone().all(|c| c.sensed && c.taxel.is_some()));
 }
+
