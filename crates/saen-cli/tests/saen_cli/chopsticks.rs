@@ -50,11 +50,11 @@ fn issue_7_chopsticks_states_1_to_5_in_order_and_metrics_recorded() {
 
 /// 40 simulated seconds (≈ 5 s wall in release): ≥ 10 open/close cycles,
 /// the tips ≥ 30 mm apart in every opening and within 5 mm in at least 10
-/// closings (14 of the 17 empty ones do), the sticks never more than 2 cm
-/// from where they were seated, the sponge squeezed between both tips and
-/// the closing on it ended by the forefinger's force. Not met and not
-/// asserted (docs/experiments.md): that force comes 0.72 s after both tips
-/// touch the sponge; the issue asks 0.5 s.
+/// closings (all 15 empty ones do), the sticks never more than 2 cm from
+/// where they were seated, the sponge squeezed between both tips and the
+/// closing on it ended by the forefinger's force (0.18 s after both tips
+/// touch it; the 0.5 s asked is not asserted: the scene is chaotic, see
+/// docs/experiments.md).
 #[test]
 fn issue_7_chopsticks_40_s_outcomes() {
     let (_, rec) = run_recorded(TASK, "40", "chopsticks-full.mcap");
