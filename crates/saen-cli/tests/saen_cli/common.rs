@@ -29,8 +29,11 @@ pub fn json(args: &[&str]) -> serde_json::Value {
 
 /// `saen run <task> --until <until> --quiet --record <tmp>/<name>`: asserts
 /// that it succeeded and returns its output and the record read back.
+/// `<tmp>` is per test process (two checkouts running the suite at once on
+/// one machine wrote the same file, and one test read the other's record);
+/// the file is removed once read.
 pub fn run_recorded(task: &str, until: &str, name: &str) -> (Output, saen_record::Record) {
-    let dir = std::env::temp_dir().join("saen-cli-runs");
+    let dir = std::env::temp_dir().join(format!("saen-cli-runs-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join(name);
     let out = saen(&[
@@ -44,5 +47,8 @@ pub fn run_recorded(task: &str, until: &str, name: &str) -> (Output, saen_record
     ]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
     let rec = saen_record::Record::read(&path).expect("the record reads back");
+    // Read into memory: remove the file so that runs do not pile up in the
+    // temp dir (the empty directory stays: another test may be writing in it).
+    let _ = std::fs::remove_file(&path);
     (out, rec)
 }
