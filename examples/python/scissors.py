@@ -18,12 +18,18 @@ import saen
 
 TASKS = Path(__file__).resolve().parents[2] / "tasks"
 
-# Closing: the thumb's pad moves down, forefinger and middle finger up (m/s).
-CLOSE_THUMB = (0.0, 0.0, -0.010)
-CLOSE_FINGERS = (0.0, 0.0, 0.005)
+# Closing: the thumb's pad moves toward ring b along the line between the
+# rings, forefinger and middle finger the other way (m/s).
+CLOSE_THUMB = (0.00029, -0.00285, -0.00958)
+CLOSE_FINGERS = (-0.00015, 0.00143, 0.00479)
+# Spreading forefinger and middle finger apart inside ring b (m).
+SPREAD = (-0.00012, 0.00114, 0.00383)
 STILL = (0.0, 0.0, 0.0)
-# The hand on its side, thumb up: the wrist frame turned −90° about x.
-ON_ITS_SIDE = ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, -1.0, 0.0))
+# The hand on its side, thumb up, fingertips 17° up: the wrist frame turned
+# −1.8708 rad about x.
+ON_ITS_SIDE = ((1.0, 0.0, 0.0),
+               (0.0, -0.2955237158062132, 0.9553354036128299),
+               (0.0, -0.9553354036128299, -0.2955237158062132))
 
 
 def neg(v: tuple[float, float, float]) -> tuple[float, float, float]:
@@ -39,21 +45,21 @@ def scissors_task() -> saen.Task:
     setup = b.state("setup", "2 setup: 9 position points bring the hand into the cutting posture")
     wait = b.state("wait", "3 wait: hold the posture; the operator threads the scissors on and touches the little fingertip")
     hold = b.state("hold", "4 hold: wrist fixed; forefinger and middle finger spread apart inside ring b until it presses the forefinger's outer side")
-    close = b.state("close", "5 close: the thumb moves down, forefinger and middle finger up; the other fingers and the wrist stay still")
-    open_ = b.state("open", "6 open: the velocities inverted, until the thumb is 16 mm up (the open end) with the ring still pressing the forefinger")
+    close = b.state("close", "5 close: the thumb moves toward ring b, forefinger and middle finger toward ring a; the other fingers and the wrist stay still")
+    open_ = b.state("open", "6 open: the velocities inverted, until the thumb is 16 mm back (the open end) and ring b presses the back of the forefinger")
     move = b.state("move", "7 move: the wrist moves the open scissors 2 cm forward along the blades")
 
     b.on(initial, saen.TimeUp(0.3), setup)
 
     posture = {
-        "palm.center": (0.625, -0.03, 0.6621),
-        "thumb.tip": (0.7443, -0.0572, 0.7905),
-        "thumb.distal.front": (0.7241, -0.0383, 0.7833),
-        "index.tip": (0.7920, -0.1724, 0.7221),
-        "index.middle.radial": (0.7667, -0.1072, 0.7371),
-        "middle.tip": (0.8028, -0.1873, 0.6821),
-        "ring.tip": (0.6529, -0.0982, 0.6421),
-        "little.tip": (0.6565, -0.0772, 0.6021),
+        "palm.center": (0.6250, -0.0287, 0.6710),
+        "thumb.tip": (0.7443, -0.0167, 0.8017),
+        "thumb.distal.front": (0.7241, -0.0007, 0.7892),
+        "index.tip": (0.7920, -0.1470, 0.7704),
+        "index.middle.radial": (0.7667, -0.0802, 0.7654),
+        "middle.tip": (0.8028, -0.1731, 0.7366),
+        "ring.tip": (0.6529, -0.0998, 0.6720),
+        "little.tip": (0.6565, -0.0914, 0.6276),
     }
     b.position(setup, "wrist", to=(0.525, 0.0, 0.6621), orientation=ON_ITS_SIDE, duration=1.5)
     for at, to in posture.items():
@@ -63,8 +69,8 @@ def scissors_task() -> saen.Task:
     b.on(wait, saen.ReachedToForce("little.tip", 0.5), hold)
 
     b.position(hold, "wrist", by=STILL, orientation="hold", duration=0.5)
-    b.position(hold, "index.proximal.radial", by=(0.0, 0.0, 0.004), duration=0.8)
-    b.position(hold, "middle.proximal.ulnar", by=(0.0, 0.0, -0.004), duration=0.8)
+    b.position(hold, "index.proximal.radial", by=SPREAD, duration=0.8)
+    b.position(hold, "middle.proximal.ulnar", by=neg(SPREAD), duration=0.8)
     b.on(hold, saen.ReachedToForce("index.proximal.radial", 0.5), close)
     b.on(hold, saen.TimeUp(2.0), close)  # not in the seed: go on without scissors
 
@@ -80,8 +86,8 @@ def scissors_task() -> saen.Task:
     b.on(close, saen.ReachedToForce("index.distal.front", 12.0), open_)
     b.on(close, saen.TimeUp(4.0), open_)  # not in the seed: never hang
     back = saen.All([
-        saen.ReachedToPosition("thumb.distal.front", by=(0.0, 0.0, 0.016), tolerance=0.004),
-        saen.ReachedToForce("index.proximal.radial", 0.3),
+        saen.ReachedToPosition("thumb.distal.front", by=(-0.0005, 0.0046, 0.0153), tolerance=0.006),
+        saen.ReachedToForce("index.proximal.back", 1.0),
     ])
     b.on(open_, back, move)
     b.on(open_, saen.TimeUp(4.0), move)

@@ -41,8 +41,14 @@ fn main() {
     kin.update(&q).unwrap();
     let loc = |n: &str| robot.location(n).unwrap().clone();
     let (tpad, iside, iu, mside) = (
-        loc(&format!("thumb.{}.front", std::env::var("THUMB_SEG").unwrap_or("distal".into()))),
-        loc(&format!("index.{}.radial", std::env::var("INDEX_SEG").unwrap_or("middle".into()))),
+        loc(&format!(
+            "thumb.{}.front",
+            std::env::var("THUMB_SEG").unwrap_or("distal".into())
+        )),
+        loc(&format!(
+            "index.{}.radial",
+            std::env::var("INDEX_SEG").unwrap_or("middle".into())
+        )),
         loc("index.middle.ulnar"),
         loc("middle.middle.radial"),
     );
@@ -68,7 +74,8 @@ fn main() {
         let xi = seg(k, &iside);
         // thumb ring centre (axis) vs index axis point
         let ct = k.point_position(&tpad.body_point())
-            - k.vector_in_base(tpad.link, tpad.normal.as_ref()) * robot.hand.segment_of(tpad.link).unwrap().2.radius;
+            - k.vector_in_base(tpad.link, tpad.normal.as_ref())
+                * robot.hand.segment_of(tpad.link).unwrap().2.radius;
         let ci = k.point_position(&iside.body_point())
             - k.vector_in_base(iside.link, iside.normal.as_ref()) * 0.015;
         let up = k.vector_in_base(iside.link, iside.normal.as_ref());
@@ -158,7 +165,8 @@ fn main() {
         let a = tpad.clone();
         let b = loc("index.proximal.ulnar");
         let ca = kin.point_position(&a.body_point())
-            - kin.vector_in_base(a.link, a.normal.as_ref()) * robot.hand.segment_of(a.link).unwrap().2.radius;
+            - kin.vector_in_base(a.link, a.normal.as_ref())
+                * robot.hand.segment_of(a.link).unwrap().2.radius;
         let cb = kin.point_position(&b.body_point())
             + kin.vector_in_base(b.link, b.normal.as_ref()) * 0.005;
         let z = seg(&kin, &a);

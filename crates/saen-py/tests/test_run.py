@@ -41,8 +41,8 @@ def test_run_arrays_have_shapes_and_units(file_run):
     # Joint positions are radians within the model's limits (small tolerance for the servos).
     lim = saen.Model("left-hand-arm").limits
     assert (r.q >= lim[:, 0] - 0.05).all() and (r.q <= lim[:, 1] + 0.05).all()
-    assert r.watched == ["little.tip", "index.proximal.radial", "thumb.distal.front", "index.distal.front"]
-    assert r.forces.shape == (n, 4)
+    assert r.watched == ["little.tip", "index.proximal.radial", "thumb.distal.front", "index.distal.front", "index.proximal.back"]
+    assert r.forces.shape == (n, 5)
     assert [t.to_state for t in r.transitions] == ["initial", "setup", "wait"]
     assert r.transitions[1].t == pytest.approx(0.3, abs=0.006) and r.transitions[1].kind == "TimeUp"
     assert [r.states[i] for i in (r.state[0], r.state[-1])] == ["initial", "wait"]

@@ -11,13 +11,15 @@ fn issue_7_scissors_task_passes_check() {
     assert!(out.stdout.contains("7 states"), "{}", out.stdout);
 }
 
-/// Issue 10: the operator threads the scissors on (no joint: contact
-/// only), the little fingertip touch ends `wait`, and spreading the
-/// forefinger and middle finger inside ring `b` ends `hold` by force on the
-/// forefinger's outer side, as in the seed. Then the first close starts.
+/// Issue 10, 8 simulated seconds: the operator threads the scissors on
+/// (no joint: contact only), the little fingertip touch ends `wait`,
+/// spreading the forefinger and middle finger inside ring `b` ends `hold` by
+/// force on the forefinger's outer side, as in the seed, and the first
+/// close shuts the blades to ≤ 5° with the scissors on the fingers. (What
+/// fails after that is in docs/experiments.md.)
 #[test]
 fn issue_10_scissors_threaded_by_contact_hold_ends_on_force() {
-    let (_, rec) = run_recorded(TASK, "4", "scissors-first.mcap");
+    let (_, rec) = run_recorded(TASK, "8", "scissors-first.mcap");
     let path_taken: Vec<(&str, &str)> = rec
         .transitions
         .iter()
@@ -48,8 +50,9 @@ fn issue_10_scissors_threaded_by_contact_hold_ends_on_force() {
         "{}",
         rec.transitions[4].event
     );
-    // The scissors hang on the fingers when `hold` ends: the pivot is within
-    // 3 cm of where the operator put it.
+    // The scissors stay on the fingers (the wrist holds still until `move`):
+    // within 3 cm of where the operator put them when `hold` ends, within
+    // 8 cm (the issue's bound) throughout.
     let at = |t: f64| {
         rec.objects
             .iter()
@@ -65,6 +68,25 @@ fn issue_10_scissors_threaded_by_contact_hold_ends_on_force() {
         .sum::<f64>()
         .sqrt();
     assert!(d < 0.03, "the scissors moved {d:.3} m");
+    let farthest = rec
+        .objects
+        .iter()
+        .filter(|o| o.t >= 3.2)
+        .filter_map(|o| o.bodies.iter().find(|b| b.name == "scissors/blade_a"))
+        .map(|b| {
+            (0..3)
+                .map(|i| (b.position[i] - placed[i]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .fold(0.0, f64::max);
+    assert!(farthest < 0.08, "the scissors went {farthest:.3} m away");
+    // The first close shuts the blades from the threading angle (≈ 13°).
+    let (closed, opened) = pivot_range(&rec, rec.transitions[4].t, 8.0);
+    assert!(
+        closed <= 5.0 && opened >= 10.0,
+        "pivot {closed:.1}°..{opened:.1}°"
+    );
     // Issue 10: the operator's steps are on `/saen/operator`, 0.2 s and 0.9 s
     // after `wait` began, and the probe's press on the little fingertip is a
     // sensed contact on `/saen/contacts`.
@@ -94,3 +116,16 @@ fn issue_10_scissors_threaded_by_contact_hold_ends_on_force() {
     assert!(probe.clone().all(|c| c.sensed && c.taxel.is_some()));
 }
 
+/// Pivot angle range (degrees) between two times.
+fn pivot_range(rec: &saen_record::Record, t0: f64, t1: f64) -> (f64, f64) {
+    let angles: Vec<f64> = rec
+        .objects
+        .iter()
+        .filter(|o| o.t >= t0 && o.t <= t1)
+        .filter_map(|o| o.joints.iter().find(|j| j.name == "scissors/pivot"))
+        .map(|j| j.angle.to_degrees())
+        .collect();
+    let max = angles.iter().copied().fold(f64::MIN, f64::max);
+    let min = angles.iter().copied().fold(f64::MAX, f64::min);
+    (min, max)
+}

@@ -18,7 +18,7 @@ use crate::BodyId;
 use crate::scenario::{Material, Part, ScissorsSpec};
 use crate::{SimError, convert::pose_to};
 
-const RING_SEGMENTS: usize = 8;
+const RING_SEGMENTS: usize = 12;
 
 fn at(x: f64, y: f64, z: f64) -> IsometryMatrix3<f64> {
     IsometryMatrix3::from_parts(Translation3::new(x, y, z), Rotation3::identity())
@@ -38,14 +38,17 @@ pub(crate) fn ring_centre(s: &ScissorsSpec, side: f64) -> Point3<f64> {
 pub(crate) fn half_parts(s: &ScissorsSpec, side: f64) -> Vec<Part> {
     let z = side * 0.5 * s.thickness;
     let ring = ring_centre(s, side);
-    let radius = if side > 0.0 {
-        s.ring_radius
+    // The ring's inner semi-axes along the half's x (the blade) and y (the
+    // line between the rings): a circle for ring `a`, an oval for two
+    // fingers side by side in ring `b`.
+    let (rx, ry) = if side > 0.0 {
+        (s.ring_radius, s.ring_radius)
     } else {
-        s.ring_b_radius
+        (s.ring_b_width, s.ring_b_radius)
     };
     // The handle runs from the pivot toward the ring, stopping at the ring.
     let reach = ring.coords.xy().norm();
-    let handle_len = (reach - radius).max(s.thickness);
+    let handle_len = (reach - rx).max(s.thickness);
     let dir = ring.coords.xy() / reach.max(1e-12);
     let yaw = dir.y.atan2(dir.x);
     let mut parts = vec![
@@ -67,21 +70,26 @@ pub(crate) fn half_parts(s: &ScissorsSpec, side: f64) -> Vec<Part> {
             ),
         },
     ];
-    let rc = radius + s.ring_rod;
-    let chord = 2.0 * rc * (PI / RING_SEGMENTS as f64).sin();
+    // The rod's axis runs on an ellipse one rod radius outside the inner one.
+    let (ax, ay) = (rx + s.ring_rod, ry + s.ring_rod);
+    let on_ring = |k: usize| {
+        let phi = 2.0 * PI * k as f64 / RING_SEGMENTS as f64;
+        nalgebra::Vector2::new(ax * phi.cos(), ay * phi.sin())
+    };
     for k in 0..RING_SEGMENTS {
-        let phi = 2.0 * PI * (k as f64 + 0.5) / RING_SEGMENTS as f64;
-        // Capsule z onto the ring's tangent: z → x (about y), then x → tangent (about z).
-        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), phi + FRAC_PI_2)
+        let (p, q) = (on_ring(k), on_ring(k + 1));
+        let (mid, d) = (0.5 * (p + q), q - p);
+        // Capsule z onto the segment: z → x (about y), then x → d (about z).
+        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), d.y.atan2(d.x))
             * Rotation3::from_axis_angle(&Vector3::y_axis(), FRAC_PI_2);
         parts.push(Part {
             name: format!("ring{k}"),
             shape: Shape::Capsule {
                 radius: s.ring_rod,
-                length: chord,
+                length: d.norm(),
             },
             pose: IsometryMatrix3::from_parts(
-                Translation3::new(ring.x + rc * phi.cos(), ring.y + rc * phi.sin(), z),
+                Translation3::new(ring.x + mid.x, ring.y + mid.y, z),
                 rot,
             ),
         });

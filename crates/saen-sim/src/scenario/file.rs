@@ -41,7 +41,7 @@
 //! length }`, `cylinder = { radius, length }` (capsules and cylinders along
 //! the part's z; a capsule's length is its cylindrical part), each with an
 //! optional `pose`. Scissors keys (all optional): `blade_length`,
-//! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_b_radius`, `ring_offset`, `ring_rod`,
+//! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_b_radius`, `ring_b_width`, `ring_offset`, `ring_rod`,
 //! `half_mass`, `angle_limits`, `initial_angle`, `edge_offset`,
 //! `pivot_damping`. `action = "fit"` (scissors onto the hand): `object`,
 //! `ring_a`, `ring_b` (locations), `blades_toward` (world, default
@@ -184,6 +184,7 @@ fn scissors(t: &TableReader<'_>) -> ScissorsSpec {
         handle_length: opt(t, "handle_length", d.handle_length),
         ring_radius,
         ring_b_radius: opt(t, "ring_b_radius", ring_radius),
+        ring_b_width: opt(t, "ring_b_width", opt(t, "ring_b_radius", ring_radius)),
         ring_offset: opt(t, "ring_offset", d.ring_offset),
         ring_rod: opt(t, "ring_rod", d.ring_rod),
         half_mass: opt(t, "half_mass", d.half_mass),

@@ -61,6 +61,9 @@ pub struct ScissorsSpec {
     /// Inner radius of half `b`'s finger ring (m): larger than `a`'s when it
     /// takes two fingers (the seed's forefinger and middle finger).
     pub ring_b_radius: f64,
+    /// Inner half-width of ring `b` along its blade (m); with a larger
+    /// `ring_b_radius` the ring is an oval for two fingers side by side.
+    pub ring_b_width: f64,
     /// Sideways offset of each ring centre from its blade's line, away from
     /// the other half (m): the bent handles of real scissors, which keep the
     /// rings (and the fingers in them) apart when the blades are closed.
@@ -89,6 +92,7 @@ impl Default for ScissorsSpec {
             handle_length: 0.09,
             ring_radius: 0.022,
             ring_b_radius: 0.022,
+            ring_b_width: 0.022,
             ring_offset: 0.0,
             ring_rod: 0.004,
             half_mass: 0.05,
