@@ -16,7 +16,7 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Run a task in the embedded simulator (the main command).
+    /// Run a task in the embedded simulator or, with --hardware, on a servo hand.
     Run(RunArgs),
     /// Show a robot: kinematic tree, DOFs, coupled joints, limits, locations.
     Model(ModelArgs),
@@ -34,6 +34,8 @@ pub enum Command {
     Touch(TouchArgs),
     /// Plot a run record (.mcap): State timeline, forces, E, joints, hand postures (PNG + SVG).
     Plot(PlotArgs),
+    /// Emulate a hardware file's Dynamixel servos on a pseudo-terminal, with faults.
+    Emulate(EmulateArgs),
 }
 
 /// `saen plot`.
@@ -101,6 +103,44 @@ pub struct RunArgs {
     /// No progress line.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Run on a Dynamixel servo hand described by this hardware file (TOML, see
+    /// docs/hardware.md) instead of the simulator.
+    #[arg(long, value_name = "HARDWARE.toml", conflicts_with_all = ["scenario", "realtime"])]
+    pub hardware: Option<PathBuf>,
+    /// Serial port of the servo bus (overrides the hardware file's; may be an emulator's
+    /// link).
+    #[arg(long, requires = "hardware")]
+    pub port: Option<PathBuf>,
+}
+
+/// `saen emulate`.
+#[derive(Debug, Args)]
+pub struct EmulateArgs {
+    /// The hardware file whose servos to emulate.
+    pub hardware: PathBuf,
+    /// Where to link the pseudo-terminal (pass it to `saen run --port`).
+    #[arg(long)]
+    pub link: PathBuf,
+    /// A servo stops answering: ID (never answers) or ID@SECONDS after the run start
+    /// (repeatable).
+    #[arg(long, value_name = "ID[@S]")]
+    pub drop: Vec<String>,
+    /// A servo raises a hardware error (overload) at ID@SECONDS after the run start
+    /// (repeatable).
+    #[arg(long, value_name = "ID@S")]
+    pub alert: Vec<String>,
+    /// Fraction of status packets sent with a corrupted CRC once the run has started.
+    #[arg(long, default_value_t = 0.0, value_name = "RATE")]
+    pub crc_error_rate: f64,
+    /// Send every status packet this late (ms).
+    #[arg(long, default_value_t = 0.0, value_name = "MS")]
+    pub late_ms: f64,
+    /// Close the pseudo-terminal this long after the run start (s).
+    #[arg(long, value_name = "S")]
+    pub vanish_after: Option<f64>,
+    /// Seed of the CRC corruption's random numbers.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }
 
 /// `saen model`.

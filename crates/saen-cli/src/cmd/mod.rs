@@ -2,6 +2,7 @@
 
 mod bench;
 mod check;
+mod emulate;
 mod graph;
 mod jacobian;
 mod model;
@@ -28,5 +29,6 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Touch(a) => touch::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Solve(a) => solve::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Plot(a) => plot::run(&a).map(|()| ExitCode::SUCCESS),
+        Command::Emulate(a) => emulate::run(&a).map(|()| ExitCode::SUCCESS),
     }
 }

@@ -1,64 +1,14 @@
-//! What the progress line and the record watch: forces at the locations the
-//! task's events read, and the scenario's task metrics (cut length …).
+//! What `saen run` adds on the simulator: the scenario's task metrics (cut length …) and the
+//! scenario bodies, in the record and the summary — a session [`Observer`] of [`SimPlant`].
 
-use saen_sim::Sim;
-use saen_task::runner::Runner;
-use saen_task::{ForceReading, LocationIx};
+use saen_record::{BodyPose, ObjectJoint, RecordConfig};
+use saen_session::{CycleView, Observer, ObserverError, Plant, Recording, SessionEnd};
+use saen_sim::{Sim, SimPlant};
 
-/// The task locations whose force some event reads, in first-use order.
-pub struct Watched {
-    pub names: Vec<String>,
-    pub ixs: Vec<LocationIx>,
-}
+const WHO: &str = "run record";
 
-impl Watched {
-    pub fn new(runner: &Runner) -> Self {
-        let task = runner.task();
-        let mut ixs: Vec<LocationIx> = Vec::new();
-        for s in &task.states {
-            for e in &s.events.entries {
-                for ix in e.event.force_locations() {
-                    if !ixs.contains(&ix) {
-                        ixs.push(ix);
-                    }
-                }
-            }
-        }
-        let names = ixs.iter().map(|ix| task.location_name(*ix)).collect();
-        Self { names, ixs }
-    }
-
-    /// Force at the `k`-th watched location this cycle (NaN: no data).
-    pub fn force(&self, runner: &Runner, k: usize) -> f64 {
-        match runner.forces()[self.ixs[k].index()] {
-            ForceReading::Force(f) => f,
-            ForceReading::NoData => f64::NAN,
-        }
-    }
-
-    pub fn progress_line(&self, runner: &Runner, rtf: f64) -> String {
-        let task = runner.task();
-        let mut line = format!(
-            "t {:6.2} s  {:<10} E {:8.2e}  rtf {:5.1}x",
-            runner.time(),
-            task.state(runner.current()).name,
-            runner.report().error.total,
-            rtf
-        );
-        for (k, name) in self.names.iter().enumerate().take(4) {
-            let f = self.force(runner, k);
-            if f.is_finite() {
-                line.push_str(&format!("  {name} {f:.2} N"));
-            } else {
-                line.push_str(&format!("  {name} -"));
-            }
-        }
-        line
-    }
-}
-
-/// The scenario's metrics (`[[metrics]]` in the scenario file), each
-/// recorded when it changes.
+/// The scenario's metrics (`[[metrics]]` in the scenario file), each recorded when it
+/// changes.
 #[derive(Default)]
 pub struct Metrics {
     pub last: Vec<(String, f64)>,
@@ -66,12 +16,12 @@ pub struct Metrics {
 
 impl Metrics {
     /// Reads the metrics and reports those that changed through `emit`.
-    pub fn update(
+    fn update<E>(
         &mut self,
         t: f64,
         sim: &Sim,
-        mut emit: impl FnMut(f64, &str, f64) -> miette::Result<()>,
-    ) -> miette::Result<()> {
+        mut emit: impl FnMut(f64, &str, f64) -> Result<(), E>,
+    ) -> Result<(), E> {
         for (name, value) in sim.metrics() {
             let changed = match self.last.iter_mut().find(|(n, _)| n == name) {
                 Some((_, v)) if *v == value || (v.is_nan() && value.is_nan()) => false,
@@ -89,5 +39,78 @@ impl Metrics {
             }
         }
         Ok(())
+    }
+}
+
+/// The simulator's observer: per cycle, the scenario bodies (decimated) before the
+/// [`Recording`]'s cycle, then the metrics that changed.
+pub struct SimObserver {
+    pub recording: Option<Recording>,
+    pub metrics: Metrics,
+    objects_every: u64,
+}
+
+impl SimObserver {
+    pub fn new(recording: Option<Recording>) -> Self {
+        Self {
+            recording,
+            metrics: Metrics::default(),
+            objects_every: u64::from(RecordConfig::default().transforms_every.max(1)),
+        }
+    }
+
+    fn objects(&mut self, t: f64, sim: &Sim) -> Result<(), saen_record::RecordError> {
+        let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) else {
+            return Ok(());
+        };
+        let poses = sim.object_poses();
+        let bodies: Vec<BodyPose<'_>> = poses
+            .iter()
+            .map(|(name, iso)| {
+                let q = nalgebra::UnitQuaternion::from_rotation_matrix(&iso.rotation);
+                let p = iso.translation.vector;
+                BodyPose {
+                    name,
+                    position: [p.x, p.y, p.z],
+                    orientation: [q.w, q.i, q.j, q.k],
+                }
+            })
+            .collect();
+        let joints = sim.object_joints();
+        let joints: Vec<ObjectJoint<'_>> = joints
+            .iter()
+            .map(|j| ObjectJoint {
+                name: &j.name,
+                angle: j.angle,
+            })
+            .collect();
+        rec.objects(t, &bodies, &joints)
+    }
+}
+
+impl Observer<SimPlant> for SimObserver {
+    fn cycle(&mut self, c: &CycleView<'_, SimPlant>) -> Result<(), ObserverError> {
+        let err = |e| ObserverError::new(WHO, e);
+        let sim = c.plant.sim();
+        if c.k % self.objects_every == 1 || self.objects_every == 1 {
+            self.objects(c.runner.time(), sim).map_err(err)?;
+        }
+        if let Some(rec) = self.recording.as_mut() {
+            rec.record_cycle(c.runner).map_err(err)?;
+        }
+        let mut rec = self.recording.as_mut().and_then(Recording::recorder_mut);
+        self.metrics
+            .update(c.plant.time(), sim, |t, n, v| match rec.as_mut() {
+                Some(r) => r.metric(t, n, v),
+                None => Ok(()),
+            })
+            .map_err(err)
+    }
+
+    fn finish(&mut self, _end: &SessionEnd) -> Result<(), ObserverError> {
+        match self.recording.as_mut() {
+            Some(r) => r.finalize().map_err(|e| ObserverError::new(WHO, e)),
+            None => Ok(()),
+        }
     }
 }

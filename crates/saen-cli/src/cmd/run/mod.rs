@@ -1,30 +1,29 @@
-//! `saen run`: a task in the embedded simulator, with a progress line, an
-//! optional run record and plots, and a summary at the end.
+//! `saen run`: a task in the embedded simulator (or, with `--hardware`, on a servo bus), with
+//! a progress line, an optional run record and plots, and a summary at the end. The loop
+//! itself is `saen_session::run_session`; this module loads files and wires observers.
 
+mod hardware;
 mod metrics;
-mod record;
-mod summary;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
 
-use indicatif::{ProgressBar, ProgressStyle};
 use miette::{IntoDiagnostic, Result, miette};
 use saen_model::config::Diagnostics;
+use saen_record::{RecordConfig, RunInfo};
+use saen_session::{
+    Observer, Pacing, Progress, Recording, SessionEnd, SessionOptions, StopFlag, run_session,
+};
 use saen_sim::{Scenario, Sim, SimConfig, SimPlant};
 use saen_task::TaskError;
 use saen_task::file::load_task;
-use saen_task::plant::Plant;
-use saen_task::runner::{CycleOutcome, RunEnd, Runner, RunnerOptions};
+use saen_task::runner::{Runner, RunnerOptions};
 use saen_touch::SensorConfig;
 
 use crate::args::RunArgs;
-use record::Recording;
+use metrics::SimObserver;
 
-fn load(args: &RunArgs) -> Result<(saen_task::Task, Scenario)> {
+fn load_task_file(args: &RunArgs) -> Result<saen_task::Task> {
     let loaded = match load_task(&args.task) {
         Ok(l) => l,
         Err(TaskError::File { diagnostics }) => return Err(miette!("{diagnostics}")),
@@ -37,120 +36,86 @@ fn load(args: &RunArgs) -> Result<(saen_task::Task, Scenario)> {
         };
         eprintln!("{w}");
     }
-    let task = loaded.task;
-    let scenario_path = args.scenario.clone().or_else(|| task.scenario.clone());
-    let scenario = match &scenario_path {
-        Some(p) => Scenario::load(p).map_err(|e| miette!("{e}"))?,
-        None => Scenario::robot_only(task.robot.name()),
-    };
-    Ok((task, scenario))
+    Ok(loaded.task)
 }
 
-/// Shows sim time, State, E, watched forces and the real-time factor.
-fn progress(quiet: bool, until: f64) -> ProgressBar {
-    if quiet {
-        return ProgressBar::hidden();
+fn load_scenario(args: &RunArgs, task: &saen_task::Task) -> Result<Scenario> {
+    let scenario_path = args.scenario.clone().or_else(|| task.scenario.clone());
+    match &scenario_path {
+        Some(p) => Scenario::load(p).map_err(|e| miette!("{e}")),
+        None => Ok(Scenario::robot_only(task.robot.name())),
     }
-    let bar = ProgressBar::new((until * 1000.0) as u64);
-    let style = ProgressStyle::with_template("{bar:24} {msg}")
-        .unwrap_or_else(|_| ProgressStyle::default_bar());
-    bar.set_style(style);
-    bar
+}
+
+/// Where the record goes: `--record`, else `<plots>/run.mcap` with `--plots`.
+fn record_path(args: &RunArgs) -> Result<Option<PathBuf>> {
+    if let Some(dir) = &args.plots {
+        std::fs::create_dir_all(dir).into_diagnostic()?;
+    }
+    Ok(args
+        .record
+        .clone()
+        .or_else(|| args.plots.as_ref().map(|d| d.join("run.mcap"))))
+}
+
+fn session_options(args: &RunArgs, pacing: Pacing) -> SessionOptions {
+    SessionOptions {
+        until: args.until,
+        pacing,
+        stop: StopFlag::ctrl_c(),
+    }
 }
 
 pub fn run(args: &RunArgs) -> Result<ExitCode> {
     if !(args.until.is_finite() && args.until > 0.0) {
         return Err(miette!("--until must be a positive number of seconds"));
     }
-    let (task, scenario) = load(args)?;
+    let task = load_task_file(args)?;
+    if args.hardware.is_some() {
+        return hardware::run(args, task);
+    }
+    let scenario = load_scenario(args, &task)?;
     let sim = Sim::new(&task.robot, &scenario, SimConfig::default()).map_err(|e| miette!("{e}"))?;
     let mut plant = SimPlant::new(sim, &SensorConfig::default()).map_err(|e| miette!("{e}"))?;
-    let record_path: Option<PathBuf> = args
-        .record
-        .clone()
-        .or_else(|| args.plots.as_ref().map(|d| d.join("run.mcap")));
-    if let Some(dir) = &args.plots {
-        std::fs::create_dir_all(dir).into_diagnostic()?;
-    }
-    let mut recording = match &record_path {
-        Some(p) => Some(Recording::create(p, &task, &scenario, &plant)?),
-        None => None,
-    };
+    let record_path = record_path(args)?;
+    let mut info = RunInfo::from_task(&task);
+    info.base_in_world = plant.sim().base_pose();
+    info.scenario = Some(scenario.name.clone());
     let mut runner =
         Runner::new(task, &mut plant, &RunnerOptions::default()).map_err(|e| miette!("{e}"))?;
-    let watched = metrics::Watched::new(&runner);
-
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = Arc::clone(&stop);
-        // A second handler cannot be installed (tests call this twice): then
-        // Ctrl-C simply kills the process, and the record keeps its chunks.
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
-    }
-    let bar = progress(args.quiet, args.until);
-    let wall = Instant::now();
-    let mut end = RunEnd::TimeLimit;
-    let mut failure = None;
-    let mut written = 0;
-    let mut metrics = metrics::Metrics::default();
-    let mut k: u64 = 0;
-    loop {
-        if stop.load(Ordering::SeqCst) {
-            end = RunEnd::Interrupted;
-            break;
-        }
-        if runner.time() >= args.until - 1e-9 {
-            break;
-        }
-        let outcome = runner.step(&mut plant);
-        k += 1;
-        if let Some(rec) = recording.as_mut() {
-            rec.cycle(&runner, &plant, &watched, &mut written, k)?;
-            metrics.update(plant.time(), plant.sim(), |t, n, v| rec.metric(t, n, v))?;
-        } else {
-            metrics.update(plant.time(), plant.sim(), |_, _, _| Ok(()))?;
-        }
-        match outcome {
-            Ok(CycleOutcome::Finished) => {
-                end = RunEnd::Terminal(runner.current());
-                break;
-            }
-            Ok(CycleOutcome::Running) => {}
-            Err(e) => {
-                failure = Some(e.to_string());
-                break;
-            }
-        }
-        if k.is_multiple_of(20) {
-            let rtf = plant.time() / wall.elapsed().as_secs_f64().max(1e-9);
-            bar.set_position((plant.time() * 1000.0) as u64);
-            bar.set_message(watched.progress_line(&runner, rtf));
-        }
-        if args.realtime {
-            let ahead = plant.time() - wall.elapsed().as_secs_f64();
-            if ahead > 0.0 {
-                std::thread::sleep(Duration::from_secs_f64(ahead));
-            }
-        }
-    }
-    bar.finish_and_clear();
-    let wall_s = wall.elapsed().as_secs_f64();
-    let record_summary = match recording {
-        Some(rec) => Some(rec.finish()?),
+    let recording = match &record_path {
+        Some(p) => Some(
+            Recording::create(p, &info, RecordConfig::default(), &runner)
+                .map_err(|e| miette!("run record: {e}"))?,
+        ),
         None => None,
     };
+    let mut sim_observer = SimObserver::new(recording);
+    let mut progress = Progress::new(&runner, args.until, args.quiet);
+    let pacing = if args.realtime {
+        Pacing::RealTime
+    } else {
+        Pacing::AsFastAsPossible
+    };
+    let observers: &mut [&mut dyn Observer<SimPlant>] = &mut [&mut progress, &mut sim_observer];
+    let end = run_session(&mut runner, &mut plant, &session_options(args, pacing), observers)
+        .map_err(|e| miette!("{e}"))?;
     print!(
         "{}",
-        summary::text(
-            &runner,
-            &end,
-            failure.as_deref(),
-            plant.time(),
-            wall_s,
-            &metrics
-        )
+        saen_session::summary::text(&runner, &end, &sim_observer.metrics.last, "simulated")
     );
-    if let Some(s) = &record_summary {
+    let summary = sim_observer.recording.as_ref().and_then(Recording::summary);
+    finish(args, &end, summary, record_path.as_deref())
+}
+
+/// Prints the record line, draws plots, and turns the end into an exit code.
+fn finish(
+    args: &RunArgs,
+    end: &SessionEnd,
+    summary: Option<&saen_record::RecordSummary>,
+    record_path: Option<&std::path::Path>,
+) -> Result<ExitCode> {
+    if let Some(s) = summary {
         println!(
             "record: {} ({} messages, {} chunks)",
             s.path.display(),
@@ -158,11 +123,11 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             s.chunks
         );
     }
-    if let (Some(dir), Some(path)) = (&args.plots, &record_path) {
+    if let (Some(dir), Some(path)) = (&args.plots, record_path) {
         let files = saen_record::plot_record(path, dir).map_err(|e| miette!("{e}"))?;
         println!("plots: {} files in {}", files.len(), dir.display());
     }
-    Ok(if failure.is_some() {
+    Ok(if end.failed() {
         ExitCode::FAILURE
     } else {
         ExitCode::SUCCESS

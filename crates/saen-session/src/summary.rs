@@ -1,20 +1,22 @@
-//! The end-of-run summary: transition trace, time per State, loops, peak E,
-//! task metrics.
+//! The end-of-session summary text: transition trace, time per State, loops, peak E, extra
+//! numbers (a simulator's task metrics), and how and when the session ended.
 
 use std::fmt::Write as _;
 
 use saen_task::runner::{RunEnd, Runner};
 
-use super::metrics::Metrics;
+use crate::SessionEnd;
 
+/// The summary `saen run` prints; `extra` lines are `name: value` (e.g. a scenario's
+/// `cut_length_m`); `plant_time` says what plant time was (`simulated`, `on the hand`).
 pub fn text(
     runner: &Runner,
-    end: &RunEnd,
-    failure: Option<&str>,
-    sim_s: f64,
-    wall_s: f64,
-    metrics: &Metrics,
+    session: &SessionEnd,
+    extra: &[(String, f64)],
+    plant_time: &str,
 ) -> String {
+    let (end, failure) = (&session.end, session.failure.as_deref());
+    let (sim_s, wall_s) = (session.plant_time, session.wall_s);
     let task = runner.task();
     let name = |s: saen_task::StateId| task.state(s).name.as_str();
     let mut out = String::new();
@@ -61,7 +63,7 @@ pub fn text(
             st.held_cycles, st.saturated_cycles, st.conflicts
         );
     }
-    for (n, v) in &metrics.last {
+    for (n, v) in extra {
         let _ = writeln!(out, "{n}: {v:.4}");
     }
     let how = match (end, failure) {
@@ -72,7 +74,7 @@ pub fn text(
     };
     let _ = writeln!(
         out,
-        "end: {how}; {sim_s:.2} s simulated in {wall_s:.2} s wall ({:.2}x real time)",
+        "end: {how}; {sim_s:.2} s {plant_time} in {wall_s:.2} s wall ({:.2}x real time)",
         sim_s / wall_s.max(1e-9)
     );
     out

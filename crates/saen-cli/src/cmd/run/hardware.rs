@@ -1,0 +1,111 @@
+//! `saen run --hardware FILE [--port PATH]`: the task on a Dynamixel servo hand (or an
+//! emulator's link). The session paces itself through the plant; the record gets the
+//! per-cycle timings as metrics (`cycle.read_ms`, `cycle.control_ms`, `cycle.write_ms`,
+//! `cycle.overruns`).
+
+use std::process::ExitCode;
+
+use miette::{Result, miette};
+use saen_dynamixel::{DynamixelPlant, HardwareConfig};
+use saen_record::{RecordConfig, RunInfo};
+use saen_session::{
+    CycleView, Observer, ObserverError, Pacing, Progress, Recording, SessionEnd, run_session,
+};
+use saen_task::Task;
+use saen_task::runner::{Runner, RunnerOptions};
+
+use super::{finish, record_path, session_options};
+use crate::args::RunArgs;
+
+const WHO: &str = "run record";
+
+/// The record plus the bus timings of every cycle.
+struct HardwareObserver {
+    recording: Option<Recording>,
+}
+
+impl Observer<DynamixelPlant> for HardwareObserver {
+    fn cycle(&mut self, c: &CycleView<'_, DynamixelPlant>) -> Result<(), ObserverError> {
+        let Some(rec) = self.recording.as_mut() else {
+            return Ok(());
+        };
+        let err = |e| ObserverError::new(WHO, e);
+        rec.record_cycle(c.runner).map_err(err)?;
+        let timing = c.plant.timing();
+        let control = c.step.as_secs_f64() - timing.read_s - timing.write_s - timing.wait_s;
+        let t = c.runner.time();
+        if let Some(r) = rec.recorder_mut() {
+            r.metric(t, "cycle.read_ms", timing.read_s * 1e3).map_err(err)?;
+            r.metric(t, "cycle.control_ms", control.max(0.0) * 1e3)
+                .map_err(err)?;
+            r.metric(t, "cycle.write_ms", timing.write_s * 1e3).map_err(err)?;
+            r.metric(t, "cycle.overruns", timing.overruns as f64)
+                .map_err(err)?;
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self, _end: &SessionEnd) -> Result<(), ObserverError> {
+        match self.recording.as_mut() {
+            Some(r) => r.finalize().map_err(|e| ObserverError::new(WHO, e)),
+            None => Ok(()),
+        }
+    }
+}
+
+pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
+    let Some(path) = &args.hardware else {
+        return Err(miette!("--hardware is required here"));
+    };
+    let hw = HardwareConfig::load(path).map_err(|e| miette!("{e}"))?;
+    if hw.robot.name() != task.robot.name() {
+        return Err(miette!(
+            "{} is for robot `{}`, the task is for `{}`",
+            path.display(),
+            hw.robot.name(),
+            task.robot.name()
+        ));
+    }
+    let record_path = record_path(args)?;
+    let servos = hw.servos.len();
+    let mut plant = DynamixelPlant::open(hw, args.port.as_deref()).map_err(|e| miette!("{e}"))?;
+    eprintln!("saen: {servos} servos answered and hold their present pose; torque on");
+    let info = RunInfo::from_task(&task);
+    let mut runner = match Runner::new(task, &mut plant, &RunnerOptions::default()) {
+        Ok(r) => r,
+        Err(e) => {
+            let how = plant.close();
+            return Err(miette!("{e} (exit: {how})"));
+        }
+    };
+    let recording = match &record_path {
+        Some(p) => Some(
+            Recording::create(p, &info, RecordConfig::default(), &runner)
+                .map_err(|e| miette!("run record: {e}"))?,
+        ),
+        None => None,
+    };
+    let mut observer = HardwareObserver { recording };
+    let mut progress = Progress::new(&runner, args.until, args.quiet);
+    let observers: &mut [&mut dyn Observer<DynamixelPlant>] = &mut [&mut progress, &mut observer];
+    let result = run_session(
+        &mut runner,
+        &mut plant,
+        &session_options(args, Pacing::AsFastAsPossible),
+        observers,
+    );
+    let how = plant.close();
+    let end = result.map_err(|e| miette!("{e} (exit: {how})"))?;
+    print!(
+        "{}",
+        saen_session::summary::text(&runner, &end, &[], "on the hand")
+    );
+    let timing = plant.timing();
+    println!("overruns: {} of {} cycles", timing.overruns, end.cycles);
+    if let Some(trip) = plant.tripped() {
+        eprintln!("error: safe hold: {trip}");
+    }
+    eprintln!("saen: exit: {how}");
+    let summary = observer.recording.as_ref().and_then(Recording::summary);
+    finish(args, &end, summary, record_path.as_deref())
+}
