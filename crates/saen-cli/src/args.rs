@@ -129,12 +129,15 @@ pub struct EmulateArgs {
     /// (repeatable).
     #[arg(long, value_name = "ID@S")]
     pub alert: Vec<String>,
-    /// Fraction of status packets sent with a corrupted CRC once the run has started.
+    /// Fraction of status packets sent with a corrupted CRC (from --faults-from on).
     #[arg(long, default_value_t = 0.0, value_name = "RATE")]
     pub crc_error_rate: f64,
-    /// Send every status packet this late (ms).
+    /// Send every status packet this late (ms; from --faults-from on).
     #[arg(long, default_value_t = 0.0, value_name = "MS")]
     pub late_ms: f64,
+    /// When CRC corruption and lateness begin (s after the run start: the first torque on).
+    #[arg(long, default_value_t = 0.0, value_name = "S")]
+    pub faults_from: f64,
     /// Close the pseudo-terminal this long after the run start (s).
     #[arg(long, value_name = "S")]
     pub vanish_after: Option<f64>,

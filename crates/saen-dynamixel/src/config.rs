@@ -27,12 +27,12 @@ pub struct BusConfig {
 pub struct WatchdogConfig {
     /// How long one sync read may take for all servos to answer.
     pub reply_timeout: Duration,
-    /// A servo that misses this many replies in a row trips the watchdog.
+    /// A servo that misses this many replies within the window trips the watchdog.
     pub missed_replies: u32,
-    /// This many CRC (or malformed-packet) errors ...
+    /// This many CRC (or malformed-packet) errors within the window trip it.
     pub crc_errors: u32,
-    /// ... within this many cycles trip the watchdog.
-    pub crc_window: u32,
+    /// The window (cycles, 1–64).
+    pub window: u32,
     /// This many overrun cycles in a row (the cycle took longer than the period) trip it.
     pub overruns: u32,
 }
@@ -238,14 +238,16 @@ fn read_watchdog(root: &TableReader<'_>) -> WatchdogConfig {
         reply_timeout: Duration::from_millis(4),
         missed_replies: 2,
         crc_errors: 3,
-        crc_window: 20,
+        window: 20,
         overruns: 50,
     };
     if let Some(t) = root.get("watchdog").and_then(|v| v.table()) {
         seconds(&t, "reply_timeout_s", 1.0, &mut w.reply_timeout);
         count(&t, "missed_replies", &mut w.missed_replies);
         count(&t, "crc_errors", &mut w.crc_errors);
-        count(&t, "crc_window", &mut w.crc_window);
+        if let Some(x) = t.get("window").and_then(|v| int_in(&v, 1..65)) {
+            w.window = x as u32;
+        }
         count(&t, "overruns", &mut w.overruns);
     }
     w

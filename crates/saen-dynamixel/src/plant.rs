@@ -386,6 +386,7 @@ impl Plant for DynamixelPlant {
                     id: s.id,
                     dof: s.dof_name.clone(),
                     missed: self.watchdog.missed(k),
+                    cycles: self.watchdog.window(),
                 };
                 return Err(self.trip(trip));
             }
@@ -397,7 +398,7 @@ impl Plant for DynamixelPlant {
             Some(Verdict::CrcBurst) => {
                 let trip = Trip::CrcBurst {
                     errors: self.watchdog.crc_errors(),
-                    cycles: self.watchdog.crc_window(),
+                    cycles: self.watchdog.window(),
                 };
                 return Err(self.trip(trip));
             }

@@ -13,15 +13,17 @@ pub enum Trip {
         /// The I/O error.
         reason: String,
     },
-    /// A servo stopped answering.
-    #[error("servo {id} (DOF `{dof}`) did not answer {missed} sync reads in a row")]
+    /// A servo stopped answering (or answers too late to be used).
+    #[error("servo {id} (DOF `{dof}`) missed {missed} of the last {cycles} sync reads")]
     Silent {
         /// Bus ID.
         id: u8,
         /// DOF.
         dof: String,
-        /// Replies missed in a row.
+        /// Replies missed within the window.
         missed: u32,
+        /// The window (cycles).
+        cycles: u32,
     },
     /// Too many corrupted packets.
     #[error("{errors} corrupted status packets (bad CRC or framing) within {cycles} cycles")]
@@ -86,7 +88,7 @@ pub enum Reply {
 /// What tripped the watchdog in a sync read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verdict {
-    /// Servo `k` (DOF order) missed too many replies in a row.
+    /// Servo `k` (DOF order) missed too many replies within the window.
     Silent(usize),
     /// Servo `k` raised its alert bit.
     Alert(usize),
@@ -94,12 +96,15 @@ pub enum Verdict {
     CrcBurst,
 }
 
-/// Counters over recent cycles.
+/// Counters over the last `window` cycles. Missed replies are counted within the window,
+/// not only in a row: a servo whose late answers land in the *next* cycle's read (and so
+/// alternate between missing and stale) trips as surely as a silent one.
 #[derive(Debug, Clone)]
 pub struct Watchdog {
     config: WatchdogConfig,
-    missed: Vec<u32>,
-    /// Corrupted packets per cycle, a ring over the last `crc_window` cycles.
+    /// Per servo, bit `i` set: missed the read `i` cycles ago.
+    missed: Vec<u64>,
+    /// Corrupted packets per cycle, a ring over the window.
     crc_ring: Vec<u32>,
     ring_at: usize,
     overruns: u32,
@@ -110,7 +115,7 @@ impl Watchdog {
     pub fn new(config: &WatchdogConfig, servos: usize) -> Self {
         Self {
             missed: vec![0; servos],
-            crc_ring: vec![0; config.crc_window.max(1) as usize],
+            crc_ring: vec![0; config.window.clamp(1, 64) as usize],
             ring_at: 0,
             overruns: 0,
             config: config.clone(),
@@ -122,19 +127,18 @@ impl Watchdog {
         self.ring_at = (self.ring_at + 1) % self.crc_ring.len();
         self.crc_ring[self.ring_at] = corrupted;
         let mut verdict = None;
+        let mask = if self.crc_ring.len() >= 64 {
+            u64::MAX
+        } else {
+            (1u64 << self.crc_ring.len()) - 1
+        };
         for (k, (r, m)) in replies.iter().zip(&mut self.missed).enumerate() {
-            match r {
-                Reply::Ok => *m = 0,
-                Reply::Alert => {
-                    *m = 0;
-                    verdict = verdict.or(Some(Verdict::Alert(k)));
-                }
-                Reply::Missing => {
-                    *m += 1;
-                    if *m >= self.config.missed_replies {
-                        verdict = verdict.or(Some(Verdict::Silent(k)));
-                    }
-                }
+            *m = ((*m << 1) | u64::from(*r == Reply::Missing)) & mask;
+            if *r == Reply::Alert {
+                verdict = verdict.or(Some(Verdict::Alert(k)));
+            }
+            if m.count_ones() >= self.config.missed_replies {
+                verdict = verdict.or(Some(Verdict::Silent(k)));
             }
         }
         if verdict.is_none() && self.crc_errors() >= self.config.crc_errors {
@@ -149,13 +153,13 @@ impl Watchdog {
     }
 
     /// The window (cycles).
-    pub fn crc_window(&self) -> u32 {
+    pub fn window(&self) -> u32 {
         self.crc_ring.len() as u32
     }
 
-    /// Replies servo `k` has missed in a row.
+    /// Replies servo `k` has missed within the window.
     pub fn missed(&self, k: usize) -> u32 {
-        self.missed.get(k).copied().unwrap_or(0)
+        self.missed.get(k).map_or(0, |m| m.count_ones())
     }
 
     /// Records whether a cycle overran; `Some(count)` when too many did in a row.
@@ -179,19 +183,24 @@ mod tests {
             reply_timeout: Duration::from_millis(3),
             missed_replies: 2,
             crc_errors: 3,
-            crc_window: 4,
+            window: 4,
             overruns: 3,
         }
     }
 
     #[test]
-    fn a_servo_trips_after_missing_replies_in_a_row_only() {
+    fn a_servo_trips_after_missing_replies_within_the_window() {
         let mut w = Watchdog::new(&config(), 2);
-        let miss = [Reply::Ok, Reply::Missing];
+        let (miss, ok) = ([Reply::Ok, Reply::Missing], [Reply::Ok, Reply::Ok]);
         assert_eq!(w.judge_read(&miss, 0), None);
-        assert_eq!(w.judge_read(&[Reply::Ok, Reply::Ok], 0), None);
+        for _ in 0..4 {
+            assert_eq!(w.judge_read(&ok, 0), None);
+        }
+        // The old miss has left the 4-cycle window; two new ones in it trip.
         assert_eq!(w.judge_read(&miss, 0), None);
+        assert_eq!(w.judge_read(&ok, 0), None);
         assert_eq!(w.judge_read(&miss, 0), Some(Verdict::Silent(1)));
+        assert_eq!(w.missed(1), 2);
     }
 
     #[test]

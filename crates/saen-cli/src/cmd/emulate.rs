@@ -43,6 +43,9 @@ fn faults(args: &EmulateArgs) -> Result<Faults> {
     if !(args.late_ms.is_finite() && (0.0..=10_000.0).contains(&args.late_ms)) {
         return Err(miette!("--late-ms must be in 0..=10000"));
     }
+    if !(args.faults_from.is_finite() && args.faults_from >= 0.0) {
+        return Err(miette!("--faults-from must be ≥ 0 s"));
+    }
     if let Some(v) = args.vanish_after
         && !(v.is_finite() && v >= 0.0)
     {
@@ -63,6 +66,7 @@ fn faults(args: &EmulateArgs) -> Result<Faults> {
         alert,
         crc_error_rate: args.crc_error_rate,
         late: Duration::from_secs_f64(args.late_ms / 1e3),
+        from: args.faults_from,
         vanish_after: args.vanish_after,
         seed: args.seed,
     })

@@ -67,10 +67,12 @@ pub struct Faults {
     pub drop: Vec<(u8, Option<f64>)>,
     /// Servos that raise a hardware error (overload) at a time: `(id, at)`.
     pub alert: Vec<(u8, f64)>,
-    /// Fraction of status packets sent with a corrupted CRC once the run has started.
+    /// Fraction of status packets sent with a corrupted CRC (from `from` on).
     pub crc_error_rate: f64,
-    /// Every status packet is sent this late.
+    /// Every status packet is sent this late (from `from` on).
     pub late: Duration,
+    /// When CRC corruption and lateness begin (s after the run start).
+    pub from: f64,
     /// Close the pseudo-terminal (and remove the link) this long after the run start.
     pub vanish_after: Option<f64>,
     /// Seed of the corruption's random numbers (runs are repeatable).
@@ -195,9 +197,14 @@ impl Emulator {
         (x >> 11) as f64 / (1u64 << 53) as f64
     }
 
+    /// Whether CRC corruption and lateness are on.
+    fn faulty(&self) -> bool {
+        self.run_time().is_some_and(|t| t >= self.faults.from)
+    }
+
     fn reply(&mut self, out: &mut Vec<Vec<u8>>, id: u8, err: u8, params: &[u8]) {
         let mut p = status_packet(id, err, params);
-        if self.run_start.is_some()
+        if self.faulty()
             && self.faults.crc_error_rate > 0.0
             && self.random() < self.faults.crc_error_rate
         {
@@ -343,7 +350,7 @@ impl Emulator {
             decoder.push(&buf[..n]);
             while let Some(packet) = decoder.next_packet() {
                 let replies = self.handle(packet);
-                if !replies.is_empty() && !self.faults.late.is_zero() {
+                if !replies.is_empty() && !self.faults.late.is_zero() && self.faulty() {
                     std::thread::sleep(self.faults.late);
                 }
                 for r in replies {
