@@ -442,7 +442,11 @@ mod tests {
         assert_eq!(hw.servos.len(), 17);
         assert!(hw.servos.iter().enumerate().all(|(i, s)| s.dof == i));
         assert_eq!(hw.bus.baud, 1_000_000);
-        assert!(hw.servos.iter().all(|s| s.mode == Mode::Position && s.p_gain == 500));
+        assert!(
+            hw.servos
+                .iter()
+                .all(|s| s.mode == Mode::Position && s.p_gain == 500)
+        );
     }
 
     #[test]
@@ -451,7 +455,10 @@ mod tests {
                     [[servo]]\ndof = \"index_mpc\"\nid = 3\ndirection = 2\n\
                     [[servo]]\ndof = \"index_mcp\"\nid = 3\n";
         let e = parse(text).unwrap_err();
-        assert!(e.contains("hw.toml:2:1") && e.contains("did you mean `bus`"), "{e}");
+        assert!(
+            e.contains("hw.toml:2:1") && e.contains("did you mean `bus`"),
+            "{e}"
+        );
         assert!(e.contains("did you mean `current-position`"), "{e}");
         assert!(e.contains("did you mean `index_mcp`"), "{e}");
         assert!(e.contains("must be 1 or -1"), "{e}");
@@ -462,7 +469,10 @@ mod tests {
     fn a_missing_dof_is_named() {
         let text = "robot = \"right-hand\"\n[[servo]]\ndof = \"index_mcp\"\nid = 3\n";
         let e = parse(text).unwrap_err();
-        assert!(e.contains("no `[[servo]]` for DOF") && e.contains("thumb_opp"), "{e}");
+        assert!(
+            e.contains("no `[[servo]]` for DOF") && e.contains("thumb_opp"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -15,10 +15,10 @@ use saen_model::Limits;
 use saen_task::plant::{Actuation, Plant, PlantError};
 use saen_touch::Scan;
 
+use crate::HardwareError;
 use crate::config::HardwareConfig;
 use crate::table;
 use crate::watchdog::{Reply, Trip, Verdict, Watchdog};
-use crate::HardwareError;
 
 /// Instruction codes used directly (dynamixel2 names them too, privately).
 const SYNC_READ: u8 = 0x82;
@@ -74,7 +74,9 @@ impl std::fmt::Debug for DynamixelPlant {
     }
 }
 
-fn boxed(e: impl std::error::Error + Send + Sync + 'static) -> Box<dyn std::error::Error + Send + Sync> {
+fn boxed(
+    e: impl std::error::Error + Send + Sync + 'static,
+) -> Box<dyn std::error::Error + Send + Sync> {
     Box::new(e)
 }
 
@@ -125,7 +127,12 @@ impl DynamixelPlant {
         Ok(plant)
     }
 
-    fn servo_err(&self, k: usize, during: &'static str, e: impl std::error::Error + Send + Sync + 'static) -> HardwareError {
+    fn servo_err(
+        &self,
+        k: usize,
+        during: &'static str,
+        e: impl std::error::Error + Send + Sync + 'static,
+    ) -> HardwareError {
         let s = &self.config.servos[k];
         HardwareError::Servo {
             id: s.id,
@@ -155,11 +162,31 @@ impl DynamixelPlant {
             }
             let steps: [(&'static str, u16, &[u8]); 6] = [
                 ("refused torque off", table::TORQUE_ENABLE, &[0]),
-                ("refused its operating mode", table::OPERATING_MODE, &[s.mode.value()]),
-                ("refused its current limit", table::CURRENT_LIMIT, &s.current_limit.to_le_bytes()),
-                ("refused its P gain", table::POSITION_P_GAIN, &s.p_gain.to_le_bytes()),
-                ("refused its I gain", table::POSITION_I_GAIN, &s.i_gain.to_le_bytes()),
-                ("refused its D gain", table::POSITION_D_GAIN, &s.d_gain.to_le_bytes()),
+                (
+                    "refused its operating mode",
+                    table::OPERATING_MODE,
+                    &[s.mode.value()],
+                ),
+                (
+                    "refused its current limit",
+                    table::CURRENT_LIMIT,
+                    &s.current_limit.to_le_bytes(),
+                ),
+                (
+                    "refused its P gain",
+                    table::POSITION_P_GAIN,
+                    &s.p_gain.to_le_bytes(),
+                ),
+                (
+                    "refused its I gain",
+                    table::POSITION_I_GAIN,
+                    &s.i_gain.to_le_bytes(),
+                ),
+                (
+                    "refused its D gain",
+                    table::POSITION_D_GAIN,
+                    &s.d_gain.to_le_bytes(),
+                ),
             ];
             for (during, address, data) in steps {
                 self.bus
@@ -183,8 +210,10 @@ impl DynamixelPlant {
             self.q[k] = q.clamp(l.lower, l.upper);
             self.goal[k] = raw[k];
         }
-        self.write_goals()
-            .map_err(|e| HardwareError::Bus { during: "writing the start pose as goal", source: boxed(e) })?;
+        self.write_goals().map_err(|e| HardwareError::Bus {
+            during: "writing the start pose as goal",
+            source: boxed(e),
+        })?;
         for (k, id) in self.ids.clone().into_iter().enumerate() {
             self.bus
                 .write_u8(id, table::TORQUE_ENABLE, 1)
@@ -237,7 +266,9 @@ impl DynamixelPlant {
                 buf[2..4].copy_from_slice(&table::PRESENT_LEN.to_le_bytes());
                 buf[4..].copy_from_slice(ids);
             })
-            .map_err(|e| Trip::BusLost { reason: e.to_string() })?;
+            .map_err(|e| Trip::BusLost {
+                reason: e.to_string(),
+            })?;
         self.replies.fill(Reply::Missing);
         let deadline = Instant::now() + self.config.watchdog.reply_timeout;
         let mut corrupted = 0;
@@ -260,10 +291,18 @@ impl DynamixelPlant {
                     self.current[k] = cur;
                     self.qdot[k] = s.joint_velocity(vel);
                     self.q[k] = s.joint_position(pos);
-                    self.replies[k] = if status.alert() { Reply::Alert } else { Reply::Ok };
+                    self.replies[k] = if status.alert() {
+                        Reply::Alert
+                    } else {
+                        Reply::Ok
+                    };
                 }
                 Err(ReadError::Io(e)) if e.kind() == std::io::ErrorKind::TimedOut => break,
-                Err(ReadError::Io(e)) => return Err(Trip::BusLost { reason: e.to_string() }),
+                Err(ReadError::Io(e)) => {
+                    return Err(Trip::BusLost {
+                        reason: e.to_string(),
+                    });
+                }
                 Err(ReadError::InvalidMessage(_)) => corrupted += 1,
                 // A servo's instruction error (not the alert bit): its reply is unusable.
                 Err(ReadError::MotorError(_)) => corrupted += 1,
@@ -333,16 +372,21 @@ impl DynamixelPlant {
         if !self.config.exit.torque_off {
             return "holding the last pose (torque stays on)".into();
         }
-        let off = self.bus.write_instruction(BROADCAST, SYNC_WRITE, 4 + self.ids.len() * 2, |buf| {
-            buf[0..2].copy_from_slice(&table::TORQUE_ENABLE.to_le_bytes());
-            buf[2..4].copy_from_slice(&1u16.to_le_bytes());
-            for (k, id) in self.ids.iter().enumerate() {
-                buf[4 + 2 * k] = *id;
-                buf[5 + 2 * k] = 0;
-            }
-        });
+        let off =
+            self.bus
+                .write_instruction(BROADCAST, SYNC_WRITE, 4 + self.ids.len() * 2, |buf| {
+                    buf[0..2].copy_from_slice(&table::TORQUE_ENABLE.to_le_bytes());
+                    buf[2..4].copy_from_slice(&1u16.to_le_bytes());
+                    for (k, id) in self.ids.iter().enumerate() {
+                        buf[4 + 2 * k] = *id;
+                        buf[5 + 2 * k] = 0;
+                    }
+                });
         match off {
-            Ok(()) => format!("held {:.2} s, then torque off", self.config.exit.hold.as_secs_f64()),
+            Ok(()) => format!(
+                "held {:.2} s, then torque off",
+                self.config.exit.hold.as_secs_f64()
+            ),
             Err(_) => "the bus failed before torque off; the servos keep their last goal".into(),
         }
     }
@@ -431,7 +475,9 @@ impl Plant for DynamixelPlant {
         }
         let started = Instant::now();
         if let Err(e) = self.write_goals() {
-            return Err(self.trip(Trip::BusLost { reason: e.to_string() }));
+            return Err(self.trip(Trip::BusLost {
+                reason: e.to_string(),
+            }));
         }
         self.timing.write_s = started.elapsed().as_secs_f64();
         Ok(())

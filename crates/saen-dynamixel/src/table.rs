@@ -79,10 +79,7 @@ impl Mode {
 
     /// The mode of a control-table value.
     pub fn from_value(v: u8) -> Option<Mode> {
-        Self::NAMES
-            .iter()
-            .map(|(_, m)| *m)
-            .find(|m| m.value() == v)
+        Self::NAMES.iter().map(|(_, m)| *m).find(|m| m.value() == v)
     }
 }
 

@@ -119,7 +119,12 @@ impl Emulator {
             .iter()
             .map(|s| SimServo::new(s.id, s.goal_for(limits[s.dof].clamp(q0[s.dof]))))
             .collect();
-        for id in faults.drop.iter().map(|d| d.0).chain(faults.alert.iter().map(|a| a.0)) {
+        for id in faults
+            .drop
+            .iter()
+            .map(|d| d.0)
+            .chain(faults.alert.iter().map(|a| a.0))
+        {
             if !servos.iter().any(|s| s.id == id) {
                 return Err(EmulatorError::UnknownServo { id });
             }
@@ -216,7 +221,9 @@ impl Emulator {
     }
 
     fn servo_ix(&self, id: u8) -> Option<usize> {
-        self.servos.iter().position(|s| s.id == id && !self.silent(id))
+        self.servos
+            .iter()
+            .position(|s| s.id == id && !self.silent(id))
     }
 
     /// Answers one decoded packet; returns the status packets to send, in order.
@@ -232,13 +239,20 @@ impl Emulator {
                 }
                 return out;
             }
-            Incoming::Instruction { id, instruction, params } => (id, instruction, params),
+            Incoming::Instruction {
+                id,
+                instruction,
+                params,
+            } => (id, instruction, params),
         };
         self.stats.packets += 1;
         match instruction {
             PING => {
                 let targets: Vec<usize> = (0..self.servos.len())
-                    .filter(|&k| (id == BROADCAST || self.servos[k].id == id) && !self.silent(self.servos[k].id))
+                    .filter(|&k| {
+                        (id == BROADCAST || self.servos[k].id == id)
+                            && !self.silent(self.servos[k].id)
+                    })
                     .collect();
                 for k in targets {
                     let (sid, alert) = (self.servos[k].id, self.servos[k].alert());
@@ -248,7 +262,9 @@ impl Emulator {
                 }
             }
             READ | WRITE | REBOOT if id != BROADCAST => {
-                let Some(k) = self.servo_ix(id) else { return out };
+                let Some(k) = self.servo_ix(id) else {
+                    return out;
+                };
                 let result = self.unicast(k, instruction, &params);
                 let alert = self.servos[k].alert();
                 match result {
@@ -261,7 +277,9 @@ impl Emulator {
                 let address = u16::from_le_bytes([params[0], params[1]]);
                 let len = u16::from_le_bytes([params[2], params[3]]);
                 for &sid in &params[4..] {
-                    let Some(k) = self.servo_ix(sid) else { continue };
+                    let Some(k) = self.servo_ix(sid) else {
+                        continue;
+                    };
                     let alert = self.servos[k].alert();
                     match self.servos[k].read(address, len).map(<[u8]>::to_vec) {
                         Ok(data) => self.reply(&mut out, sid, alert, &data),
@@ -327,14 +345,22 @@ impl Emulator {
 
     /// Answers on a pty linked at `link` until `stop` is raised or the vanish fault closes
     /// it. Returns what it saw.
-    pub fn serve(mut self, link: &Path, stop: &dyn Fn() -> bool) -> Result<EmulatorStats, EmulatorError> {
+    pub fn serve(
+        mut self,
+        link: &Path,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<EmulatorStats, EmulatorError> {
         let mut pty = LinkedPty::open(link)?;
         self.serve_on(&mut pty, stop)
     }
 
     /// Like [`serve`](Self::serve) on an already open pty (so a caller knows the link
     /// exists before the loop starts); the pty is dropped (link removed) on return.
-    pub fn serve_on(&mut self, pty: &mut LinkedPty, stop: &dyn Fn() -> bool) -> Result<EmulatorStats, EmulatorError> {
+    pub fn serve_on(
+        &mut self,
+        pty: &mut LinkedPty,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<EmulatorStats, EmulatorError> {
         let mut decoder = Decoder::default();
         let mut buf = [0u8; 512];
         while !stop() {
@@ -367,12 +393,24 @@ mod tests {
     use super::*;
 
     fn config() -> HardwareConfig {
-        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../hardware/right-hand.toml")).unwrap();
-        HardwareConfig::from_source(&saen_model::config::Source::new("rh", text), Path::new("rh")).unwrap()
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../hardware/right-hand.toml"
+        ))
+        .unwrap();
+        HardwareConfig::from_source(
+            &saen_model::config::Source::new("rh", text),
+            Path::new("rh"),
+        )
+        .unwrap()
     }
 
     fn instruction(id: u8, instruction: u8, params: &[u8]) -> Incoming {
-        Incoming::Instruction { id, instruction, params: params.to_vec() }
+        Incoming::Instruction {
+            id,
+            instruction,
+            params: params.to_vec(),
+        }
     }
 
     fn decode(bytes: &[u8]) -> Incoming {
@@ -388,8 +426,13 @@ mod tests {
         let mut e = Emulator::new(&hw, Faults::default()).unwrap();
         let r = e.handle(instruction(id, PING, &[]));
         assert_eq!(r.len(), 1);
-        assert!(matches!(decode(&r[0]), Incoming::Instruction { id: i, instruction: 0x55, .. } if i == id));
-        assert_eq!(e.handle(instruction(BROADCAST, PING, &[])).len(), hw.servos.len());
+        assert!(
+            matches!(decode(&r[0]), Incoming::Instruction { id: i, instruction: 0x55, .. } if i == id)
+        );
+        assert_eq!(
+            e.handle(instruction(BROADCAST, PING, &[])).len(),
+            hw.servos.len()
+        );
         let mut w = table::TORQUE_ENABLE.to_le_bytes().to_vec();
         w.push(1);
         let r = e.handle(instruction(id, WRITE, &w));
@@ -412,16 +455,35 @@ mod tests {
     fn a_dropped_servo_is_silent_and_corruption_follows_its_rate() {
         let hw = config();
         let id = hw.servos[1].id;
-        let faults = Faults { drop: vec![(id, None)], crc_error_rate: 1.0, ..Faults::default() };
+        let faults = Faults {
+            drop: vec![(id, None)],
+            crc_error_rate: 1.0,
+            ..Faults::default()
+        };
         let mut e = Emulator::new(&hw, faults).unwrap();
         assert!(e.handle(instruction(id, PING, &[])).is_empty());
         // Before the run starts nothing is corrupted; after, everything is.
         let other = hw.servos[0].id;
-        assert!(matches!(decode(&e.handle(instruction(other, PING, &[]))[0]), Incoming::Instruction { .. }));
+        assert!(matches!(
+            decode(&e.handle(instruction(other, PING, &[]))[0]),
+            Incoming::Instruction { .. }
+        ));
         let mut w = table::TORQUE_ENABLE.to_le_bytes().to_vec();
         w.push(1);
         let _ = e.handle(instruction(other, WRITE, &w));
-        assert!(matches!(decode(&e.handle(instruction(other, PING, &[]))[0]), Incoming::BadCrc { .. }));
-        assert!(Emulator::new(&hw, Faults { drop: vec![(250, None)], ..Faults::default() }).is_err());
+        assert!(matches!(
+            decode(&e.handle(instruction(other, PING, &[]))[0]),
+            Incoming::BadCrc { .. }
+        ));
+        assert!(
+            Emulator::new(
+                &hw,
+                Faults {
+                    drop: vec![(250, None)],
+                    ..Faults::default()
+                }
+            )
+            .is_err()
+        );
     }
 }

@@ -125,7 +125,8 @@ impl SimServo {
         let p = f64::from(get_u16(&self.table, table::POSITION_P_GAIN)).max(1.0);
         let wanted = error * CURRENT_PER_ERROR * p / 600.0;
         let limit = f64::from(get_u16(&self.table, table::CURRENT_LIMIT));
-        let capped = self.table[usize::from(table::OPERATING_MODE)] == Mode::CurrentPosition.value()
+        let capped = self.table[usize::from(table::OPERATING_MODE)]
+            == Mode::CurrentPosition.value()
             && wanted.abs() > limit;
         self.current = wanted.clamp(-limit, limit);
         let scale = if capped { limit / wanted.abs() } else { 1.0 };
@@ -133,7 +134,11 @@ impl SimServo {
         let v = (error / TAU * scale).clamp(-max, max);
         // Never overshoot the goal within one step.
         let step = v * dt;
-        let moved = if step.abs() > error.abs() { error } else { step };
+        let moved = if step.abs() > error.abs() {
+            error
+        } else {
+            step
+        };
         self.position += moved;
         self.velocity = if dt > 0.0 { moved / dt } else { 0.0 };
         self.publish();
@@ -142,7 +147,9 @@ impl SimServo {
     /// Copies the motor's state into the present fields of the table.
     fn publish(&mut self) {
         let cur = self.current.round().clamp(-32768.0, 32767.0) as i16;
-        let vel = (self.velocity / (table::VELOCITY_UNIT * table::POSITION_PER_TURN / std::f64::consts::TAU)).round() as i32;
+        let vel = (self.velocity
+            / (table::VELOCITY_UNIT * table::POSITION_PER_TURN / std::f64::consts::TAU))
+            .round() as i32;
         put(&mut self.table, table::PRESENT_CURRENT, &cur.to_le_bytes());
         put(&mut self.table, table::PRESENT_VELOCITY, &vel.to_le_bytes());
         let pos = self.position();
@@ -166,7 +173,9 @@ impl SimServo {
         if a < usize::from(table::TORQUE_ENABLE) && self.torque_on() {
             return Err(error::ACCESS);
         }
-        if end > usize::from(table::PRESENT_CURRENT) || (a..end).contains(&usize::from(table::HARDWARE_ERROR_STATUS)) {
+        if end > usize::from(table::PRESENT_CURRENT)
+            || (a..end).contains(&usize::from(table::HARDWARE_ERROR_STATUS))
+        {
             return Err(error::ACCESS);
         }
         let mode_at = usize::from(table::OPERATING_MODE);
@@ -191,7 +200,8 @@ mod tests {
     fn with_torque_on_the_motor_reaches_its_goal_and_reports_it() {
         let mut s = SimServo::new(1, 2048);
         s.write(table::TORQUE_ENABLE, &[1]).unwrap();
-        s.write(table::GOAL_POSITION, &2148i32.to_le_bytes()).unwrap();
+        s.write(table::GOAL_POSITION, &2148i32.to_le_bytes())
+            .unwrap();
         for _ in 0..100 {
             s.advance(0.005);
         }
@@ -203,13 +213,17 @@ mod tests {
     #[test]
     fn with_torque_off_it_stays_and_eeprom_is_writable() {
         let mut s = SimServo::new(1, 1000);
-        s.write(table::GOAL_POSITION, &3000i32.to_le_bytes()).unwrap();
+        s.write(table::GOAL_POSITION, &3000i32.to_le_bytes())
+            .unwrap();
         s.write(table::OPERATING_MODE, &[3]).unwrap();
         s.advance(0.05);
         assert_eq!(s.position(), 1000);
         s.write(table::TORQUE_ENABLE, &[1]).unwrap();
         assert_eq!(s.write(table::OPERATING_MODE, &[5]), Err(error::ACCESS));
-        assert_eq!(s.write(table::PRESENT_POSITION, &[0; 4]), Err(error::ACCESS));
+        assert_eq!(
+            s.write(table::PRESENT_POSITION, &[0; 4]),
+            Err(error::ACCESS)
+        );
         assert_eq!(s.read(250, 10), Err(error::DATA_RANGE));
     }
 

@@ -94,7 +94,10 @@ impl LinkedPty {
         match self.master.read(buf) {
             Ok(n) => Ok(n),
             Err(e) if e.kind() == std::io::ErrorKind::Interrupted => Ok(0),
-            Err(source) => Err(EmulatorError::Pty { what: "read", source }),
+            Err(source) => Err(EmulatorError::Pty {
+                what: "read",
+                source,
+            }),
         }
     }
 
@@ -107,7 +110,10 @@ impl LinkedPty {
     pub fn send(&mut self, bytes: &[u8]) -> Result<(), EmulatorError> {
         self.master
             .write_all(bytes)
-            .map_err(|source| EmulatorError::Pty { what: "write", source })
+            .map_err(|source| EmulatorError::Pty {
+                what: "write",
+                source,
+            })
     }
 }
 

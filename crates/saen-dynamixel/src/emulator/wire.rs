@@ -43,7 +43,10 @@ pub fn unstuff(data: &[u8]) -> Vec<u8> {
     let mut i = 0;
     while i < data.len() {
         out.push(data[i]);
-        if out.len() >= 3 && out[out.len() - 3..] == [0xFF, 0xFF, 0xFD] && data.get(i + 1) == Some(&0xFD) {
+        if out.len() >= 3
+            && out[out.len() - 3..] == [0xFF, 0xFF, 0xFD]
+            && data.get(i + 1) == Some(&0xFD)
+        {
             i += 1;
         }
         i += 1;
@@ -149,7 +152,10 @@ mod tests {
     #[test]
     fn crc_matches_the_protocol_example() {
         // ROBOTIS' ping example: FF FF FD 00 01 03 00 01 → CRC 0x4E19 (bytes 19 4E).
-        assert_eq!(crc16(&[0xFF, 0xFF, 0xFD, 0x00, 0x01, 0x03, 0x00, 0x01]), 0x4E19);
+        assert_eq!(
+            crc16(&[0xFF, 0xFF, 0xFD, 0x00, 0x01, 0x03, 0x00, 0x01]),
+            0x4E19
+        );
     }
 
     #[test]

@@ -10,7 +10,10 @@ use saen_dynamixel::{DynamixelPlant, HardwareConfig, Trip};
 use saen_session::{SessionEnd, SessionOptions, run_session};
 use saen_task::runner::{Runner, RunnerOptions};
 
-pub const SLACK: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/right-hand-slack.toml");
+pub const SLACK: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/data/right-hand-slack.toml"
+);
 pub const TASK: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/../../tasks/hardware/right-hand-first-move.toml"

@@ -12,15 +12,32 @@ use crate::bus::{Outcome, hardware, session};
 /// the start pose plus one write per completed cycle.
 fn assert_safe_hold(o: &Outcome) {
     let failure = o.end.failure.as_deref().unwrap_or("");
-    assert!(failure.contains("watchdog") && failure.contains("safe hold"), "{failure}");
-    assert_eq!(o.goal_writes, o.end.cycles, "writes {} cycles {}", o.goal_writes, o.end.cycles);
-    assert!(o.end.plant_time < 2.0, "stopped late: {} s", o.end.plant_time);
+    assert!(
+        failure.contains("watchdog") && failure.contains("safe hold"),
+        "{failure}"
+    );
+    assert_eq!(
+        o.goal_writes, o.end.cycles,
+        "writes {} cycles {}",
+        o.goal_writes, o.end.cycles
+    );
+    assert!(
+        o.end.plant_time < 2.0,
+        "stopped late: {} s",
+        o.end.plant_time
+    );
 }
 
 #[test]
 fn issue_11_a_servo_that_stops_answering_trips_the_watchdog() {
     let id = hardware().servos[3].id;
-    let o = session(Faults { drop: vec![(id, Some(0.2))], ..Faults::default() }, 4.0);
+    let o = session(
+        Faults {
+            drop: vec![(id, Some(0.2))],
+            ..Faults::default()
+        },
+        4.0,
+    );
     assert_safe_hold(&o);
     assert!(
         matches!(&o.trip, Some(Trip::Silent { id: i, missed: 3, cycles: 20, .. }) if *i == id),
@@ -32,18 +49,33 @@ fn issue_11_a_servo_that_stops_answering_trips_the_watchdog() {
 #[test]
 fn issue_11_a_crc_burst_trips_the_watchdog() {
     let o = session(
-        Faults { crc_error_rate: 0.5, from: 0.2, seed: 7, ..Faults::default() },
+        Faults {
+            crc_error_rate: 0.5,
+            from: 0.2,
+            seed: 7,
+            ..Faults::default()
+        },
         4.0,
     );
     assert_safe_hold(&o);
-    assert!(matches!(o.trip, Some(Trip::CrcBurst { .. })), "{:?}", o.trip);
+    assert!(
+        matches!(o.trip, Some(Trip::CrcBurst { .. })),
+        "{:?}",
+        o.trip
+    );
     assert!(o.stats.corrupted >= 3);
 }
 
 #[test]
 fn issue_11_a_hardware_error_bit_trips_the_watchdog_with_its_status() {
     let id = hardware().servos[0].id;
-    let o = session(Faults { alert: vec![(id, 0.2)], ..Faults::default() }, 4.0);
+    let o = session(
+        Faults {
+            alert: vec![(id, 0.2)],
+            ..Faults::default()
+        },
+        4.0,
+    );
     assert_safe_hold(&o);
     assert!(
         matches!(&o.trip, Some(Trip::HardwareError { id: i, status: 0x20, .. }) if *i == id),
@@ -57,7 +89,11 @@ fn issue_11_a_hardware_error_bit_trips_the_watchdog_with_its_status() {
 #[test]
 fn issue_11_late_answers_trip_the_watchdog() {
     let o = session(
-        Faults { late: Duration::from_millis(120), from: 0.2, ..Faults::default() },
+        Faults {
+            late: Duration::from_millis(120),
+            from: 0.2,
+            ..Faults::default()
+        },
         4.0,
     );
     assert_safe_hold(&o);
@@ -66,11 +102,20 @@ fn issue_11_late_answers_trip_the_watchdog() {
 
 #[test]
 fn issue_11_a_vanished_bus_trips_the_watchdog_and_the_exit_sends_nothing() {
-    let o = session(Faults { vanish_after: Some(0.2), ..Faults::default() }, 4.0);
+    let o = session(
+        Faults {
+            vanish_after: Some(0.2),
+            ..Faults::default()
+        },
+        4.0,
+    );
     assert_safe_hold(&o);
     assert!(o.stats.vanished);
     assert!(
-        matches!(o.trip, Some(Trip::BusLost { .. }) | Some(Trip::Silent { .. })),
+        matches!(
+            o.trip,
+            Some(Trip::BusLost { .. }) | Some(Trip::Silent { .. })
+        ),
         "{:?}",
         o.trip
     );

@@ -56,7 +56,12 @@ fn torque_goes_on_at_the_present_pose_and_off_at_exit() {
     let q0 = hw.robot.model.neutral_dofs();
     let limits = hw.robot.model.dof_limits();
     for k in 0..q.len() {
-        assert!((q[k] - limits[k].clamp(q0[k])).abs() < 2e-3, "dof {k}: {} vs {}", q[k], q0[k]);
+        assert!(
+            (q[k] - limits[k].clamp(q0[k])).abs() < 2e-3,
+            "dof {k}: {} vs {}",
+            q[k],
+            q0[k]
+        );
         assert!(qd[k].abs() < 1e-6);
     }
     assert_eq!(plant.close(), "held 0.00 s, then torque off");
@@ -73,8 +78,15 @@ fn a_servo_missing_from_the_start_is_named_before_anything_moves() {
         drop: vec![(id, None)],
         ..Faults::default()
     });
-    let e = DynamixelPlant::open(hw, Some(&bus.link)).unwrap_err().to_string();
-    assert!(e.contains(&format!("servo {id} (DOF `index_mcp`) does not answer ping")), "{e}");
+    let e = DynamixelPlant::open(hw, Some(&bus.link))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains(&format!(
+            "servo {id} (DOF `index_mcp`) does not answer ping"
+        )),
+        "{e}"
+    );
     assert!(!bus.stop().started, "no torque went on");
 }
 
@@ -83,5 +95,8 @@ fn a_port_that_does_not_exist_is_a_clear_error() {
     let e = DynamixelPlant::open(hardware(), Some(std::path::Path::new("/nonexistent/tty")))
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("cannot open serial port /nonexistent/tty"), "{e}");
+    assert!(
+        e.starts_with("cannot open serial port /nonexistent/tty"),
+        "{e}"
+    );
 }

@@ -35,10 +35,12 @@ impl Observer<DynamixelPlant> for HardwareObserver {
         let control = c.step.as_secs_f64() - timing.read_s - timing.write_s - timing.wait_s;
         let t = c.runner.time();
         if let Some(r) = rec.recorder_mut() {
-            r.metric(t, "cycle.read_ms", timing.read_s * 1e3).map_err(err)?;
+            r.metric(t, "cycle.read_ms", timing.read_s * 1e3)
+                .map_err(err)?;
             r.metric(t, "cycle.control_ms", control.max(0.0) * 1e3)
                 .map_err(err)?;
-            r.metric(t, "cycle.write_ms", timing.write_s * 1e3).map_err(err)?;
+            r.metric(t, "cycle.write_ms", timing.write_s * 1e3)
+                .map_err(err)?;
             r.metric(t, "cycle.overruns", timing.overruns as f64)
                 .map_err(err)?;
         }

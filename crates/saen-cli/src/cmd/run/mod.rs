@@ -98,8 +98,13 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         Pacing::AsFastAsPossible
     };
     let observers: &mut [&mut dyn Observer<SimPlant>] = &mut [&mut progress, &mut sim_observer];
-    let end = run_session(&mut runner, &mut plant, &session_options(args, pacing), observers)
-        .map_err(|e| miette!("{e}"))?;
+    let end = run_session(
+        &mut runner,
+        &mut plant,
+        &session_options(args, pacing),
+        observers,
+    )
+    .map_err(|e| miette!("{e}"))?;
     print!(
         "{}",
         saen_session::summary::text(&runner, &end, &sim_observer.metrics.last, "simulated")
