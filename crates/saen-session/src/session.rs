@@ -158,3 +158,140 @@ pub fn run_session<P: Plant>(
         None => Ok(session_end),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Recording;
+    use saen_record::{Record, RecordConfig, RunInfo};
+    use saen_task::plant::IdealPlant;
+    use saen_task::runner::RunnerOptions;
+    use saen_touch::SensorConfig;
+
+    const TASK: &str = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tasks/hardware/right-hand-first-move.toml"
+    );
+
+    fn setup() -> (Runner, IdealPlant) {
+        let task = saen_task::file::load_task(std::path::Path::new(TASK))
+            .unwrap()
+            .task;
+        let q0 = task.robot.model.neutral_dofs();
+        let mut plant = IdealPlant::new(
+            task.robot.model.clone(),
+            &task.robot.hand,
+            &q0,
+            &SensorConfig::default(),
+        )
+        .unwrap();
+        let runner = Runner::new(task, &mut plant, &RunnerOptions::default()).unwrap();
+        (runner, plant)
+    }
+
+    /// Counts cycles and finishes; fails at cycle `fail_at` if set.
+    #[derive(Default)]
+    struct Counter {
+        ks: Vec<u64>,
+        finished: u32,
+        fail_at: Option<u64>,
+    }
+
+    impl<P: ?Sized> Observer<P> for Counter {
+        fn cycle(&mut self, c: &CycleView<'_, P>) -> Result<(), ObserverError> {
+            self.ks.push(c.k);
+            match self.fail_at {
+                Some(k) if k == c.k => Err(ObserverError::new("counter", "full")),
+                _ => Ok(()),
+            }
+        }
+
+        fn finish(&mut self, _end: &SessionEnd) -> Result<(), ObserverError> {
+            self.finished += 1;
+            Ok(())
+        }
+    }
+
+    fn options(until: f64) -> SessionOptions {
+        SessionOptions {
+            until,
+            ..SessionOptions::default()
+        }
+    }
+
+    #[test]
+    fn a_session_runs_to_the_terminal_state_and_observers_see_every_cycle() {
+        let (mut runner, mut plant) = setup();
+        let mut c = Counter::default();
+        let end = run_session(&mut runner, &mut plant, &options(10.0), &mut [&mut c]).unwrap();
+        assert!(matches!(end.end, RunEnd::Terminal(_)), "{:?}", end.end);
+        assert!(end.failure.is_none());
+        assert_eq!(c.ks, (1..=end.cycles).collect::<Vec<_>>());
+        assert_eq!(c.finished, 1);
+        assert!((end.plant_time - end.cycles as f64 * 0.005).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_time_limit_and_the_stop_flag_end_a_session() {
+        let (mut runner, mut plant) = setup();
+        let end = run_session(&mut runner, &mut plant, &options(0.1), &mut []).unwrap();
+        assert!(matches!(end.end, RunEnd::TimeLimit));
+        // The runner's time is the start of its last cycle: 0 … 0.1 s is 21 cycles.
+        assert_eq!(end.cycles, 21);
+        let (mut runner, mut plant) = setup();
+        let o = options(10.0);
+        o.stop.raise();
+        let mut c = Counter::default();
+        let end = run_session(&mut runner, &mut plant, &o, &mut [&mut c]).unwrap();
+        assert!(matches!(end.end, RunEnd::Interrupted));
+        assert_eq!((end.cycles, c.finished), (0, 1));
+    }
+
+    #[test]
+    fn a_failing_observer_stops_the_session_and_every_observer_finishes() {
+        let (mut runner, mut plant) = setup();
+        let mut a = Counter {
+            fail_at: Some(3),
+            ..Counter::default()
+        };
+        let mut b = Counter::default();
+        let e = run_session(
+            &mut runner,
+            &mut plant,
+            &options(10.0),
+            &mut [&mut a, &mut b],
+        )
+        .unwrap_err();
+        assert_eq!(e.to_string(), "counter: full");
+        assert_eq!((a.finished, b.finished), (1, 1));
+        assert_eq!(b.ks, [1, 2]);
+    }
+
+    #[test]
+    fn bad_options_are_refused() {
+        let (mut runner, mut plant) = setup();
+        for until in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = run_session(&mut runner, &mut plant, &options(until), &mut []);
+            assert!(matches!(e, Err(SessionError::Options { .. })));
+        }
+    }
+
+    #[test]
+    fn the_recording_observer_writes_a_record_that_reads_back() {
+        let (mut runner, mut plant) = setup();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.mcap");
+        let info = RunInfo::from_task(runner.task());
+        let mut rec = Recording::create(&path, &info, RecordConfig::default(), &runner).unwrap();
+        let end = run_session(&mut runner, &mut plant, &options(10.0), &mut [&mut rec]).unwrap();
+        assert!(rec.summary().is_some());
+        let back = Record::read(&path).unwrap();
+        assert_eq!(back.control.len() as u64, end.cycles);
+        let names: Vec<&str> = back.transitions.iter().map(|t| t.to.as_str()).collect();
+        assert_eq!(names, ["down", "up", "done"]);
+        // Two points in `down` and `up`, none in the terminal `done` (the last cycle).
+        let (last, moving) = back.control.split_last().unwrap();
+        assert!(moving.iter().all(|c| c.points.len() == 2));
+        assert!(last.points.is_empty());
+    }
+}
