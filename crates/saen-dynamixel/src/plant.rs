@@ -424,6 +424,15 @@ impl Plant for DynamixelPlant {
         self.timing.read_s = self.cycle_start.elapsed().as_secs_f64();
         match self.watchdog.judge_read(&self.replies, corrupted) {
             None => {}
+            Some(Verdict::Silent(k))
+                if self.ids.len() > 1 && self.watchdog.all_missed(self.watchdog.missed(k)) =>
+            {
+                let trip = Trip::BusSilent {
+                    missed: self.watchdog.missed(k),
+                    cycles: self.watchdog.window(),
+                };
+                return Err(self.trip(trip));
+            }
             Some(Verdict::Silent(k)) => {
                 let s = &self.config.servos[k];
                 let trip = Trip::Silent {

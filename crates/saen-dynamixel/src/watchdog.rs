@@ -25,6 +25,16 @@ pub enum Trip {
         /// The window (cycles).
         cycles: u32,
     },
+    /// No servo answered: the bus (or the emulator behind it) is silent or too slow.
+    #[error(
+        "no servo answered {missed} of the last {cycles} sync reads (bus silent or too slow for the reply timeout)"
+    )]
+    BusSilent {
+        /// Replies missed within the window (by every servo).
+        missed: u32,
+        /// The window (cycles).
+        cycles: u32,
+    },
     /// Too many corrupted packets.
     #[error("{errors} corrupted status packets (bad CRC or framing) within {cycles} cycles")]
     CrcBurst {
@@ -155,6 +165,11 @@ impl Watchdog {
     /// The window (cycles).
     pub fn window(&self) -> u32 {
         self.crc_ring.len() as u32
+    }
+
+    /// Whether every servo has missed at least `n` replies within the window.
+    pub fn all_missed(&self, n: u32) -> bool {
+        self.missed.iter().all(|m| m.count_ones() >= n)
     }
 
     /// Replies servo `k` has missed within the window.

@@ -16,9 +16,10 @@ const WHO: &str = "run record";
 /// Writes each cycle (joints, control shares, watched forces) and each new transition to a
 /// [`RunRecorder`]. Plant-specific channels (a simulator's bodies, a bus's timings) are added
 /// by a caller through [`recorder_mut`](Self::recorder_mut) around
-/// [`record_cycle`](Self::record_cycle). After a short warm-up (buffers grow to the largest
-/// Action) recording a cycle allocates nothing here; the recorder's own JSON encoding is its
-/// business.
+/// [`record_cycle`](Self::record_cycle). Location names are borrowed from the task and the
+/// point and force lists reuse one buffer each across cycles (no per-cycle `Vec` or `String`
+/// here; what the recorder's encoder does is its own business, and neither is measured with
+/// an allocation counter yet).
 pub struct Recording {
     rec: Option<RunRecorder>,
     watched: Watched,

@@ -97,7 +97,11 @@ fn issue_11_late_answers_trip_the_watchdog() {
         4.0,
     );
     assert_safe_hold(&o);
-    assert!(matches!(o.trip, Some(Trip::Silent { .. })), "{:?}", o.trip);
+    assert!(
+        matches!(o.trip, Some(Trip::Silent { .. } | Trip::BusSilent { .. })),
+        "{:?}",
+        o.trip
+    );
 }
 
 #[test]
@@ -111,12 +115,5 @@ fn issue_11_a_vanished_bus_trips_the_watchdog_and_the_exit_sends_nothing() {
     );
     assert_safe_hold(&o);
     assert!(o.stats.vanished);
-    assert!(
-        matches!(
-            o.trip,
-            Some(Trip::BusLost { .. }) | Some(Trip::Silent { .. })
-        ),
-        "{:?}",
-        o.trip
-    );
+    assert!(matches!(o.trip, Some(Trip::BusLost { .. })), "{:?}", o.trip);
 }
