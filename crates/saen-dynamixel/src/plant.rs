@@ -36,7 +36,7 @@ pub struct CycleTiming {
     pub read_s: f64,
     /// The sync write (s).
     pub write_s: f64,
-    /// Sleeping until the period's end (s); 0 when the cycle overran.
+    /// Sleeping until the period's end, as slept (s); 0 when the cycle overran.
     pub wait_s: f64,
     /// Cycles that overran their period so far.
     pub overruns: u64,
@@ -508,9 +508,10 @@ impl Plant for DynamixelPlant {
             self.timing.wait_s = 0.0;
             self.deadline = now;
         } else {
-            let wait = self.deadline - now;
-            self.timing.wait_s = wait.as_secs_f64();
-            std::thread::sleep(wait);
+            // The time actually slept (a busy machine oversleeps), so that the rest of the
+            // step, reported as control time, is the controller's.
+            std::thread::sleep(self.deadline - now);
+            self.timing.wait_s = now.elapsed().as_secs_f64();
         }
         self.time += dt;
         if let Some(count) = self.watchdog.judge_timing(overran) {
