@@ -61,6 +61,8 @@ pub struct DynamixelPlant {
     timing: CycleTiming,
     cycle_start: Instant,
     goal_writes: u64,
+    /// The present pose has been read and made the goal (until then, exit sends nothing).
+    started: bool,
     closed: bool,
 }
 
@@ -120,6 +122,7 @@ impl DynamixelPlant {
             timing: CycleTiming::default(),
             cycle_start: now,
             goal_writes: 0,
+            started: false,
             closed: false,
             config,
         };
@@ -210,6 +213,7 @@ impl DynamixelPlant {
             self.q[k] = q.clamp(l.lower, l.upper);
             self.goal[k] = raw[k];
         }
+        self.started = true;
         self.write_goals().map_err(|e| HardwareError::Bus {
             during: "writing the start pose as goal",
             source: boxed(e),
@@ -359,6 +363,11 @@ impl DynamixelPlant {
             return "already closed".into();
         }
         self.closed = true;
+        if !self.started {
+            // Set-up failed before the pose was known: a goal from unknown positions could
+            // move a servo that still has torque on from an earlier session.
+            return "not started: nothing sent".into();
+        }
         if matches!(self.trip, Some(Trip::BusLost { .. })) {
             return "bus lost: nothing sent; the servos keep their last goal".into();
         }

@@ -87,7 +87,9 @@ fn a_servo_missing_from_the_start_is_named_before_anything_moves() {
         )),
         "{e}"
     );
-    assert!(!bus.stop().started, "no torque went on");
+    let stats = bus.stop();
+    assert!(!stats.started, "no torque went on");
+    assert_eq!(stats.goal_writes, 0, "no goal from an unknown pose at exit");
 }
 
 #[test]
