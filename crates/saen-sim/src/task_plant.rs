@@ -56,6 +56,8 @@ impl SimPlant {
             tally: ContactTally::new(links),
         };
         plant.sense_contacts();
+        // The tally counts control periods run, not the set-up.
+        plant.tally = ContactTally::new(links);
         Ok(plant)
     }
 

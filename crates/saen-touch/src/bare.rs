@@ -184,4 +184,28 @@ mod tests {
             index.describe()
         );
     }
+
+    #[test]
+    fn covering_accepts_exactly_the_contacts_press_senses() {
+        let robot = Robot::load("right-hand").unwrap();
+        let mut m = ContactMapper::new(&robot.hand.taxels, 0.0).unwrap();
+        let mut pressure = vec![0.0; m.len()];
+        let link = robot.model.link_id("index_distal").unwrap();
+        let n = nalgebra::Unit::new_normalize(nalgebra::Vector3::new(0.0, 0.0, -1.0));
+        let (mut on, mut off) = (0, 0);
+        for i in 0..30 {
+            for k in 0..30 {
+                let p = nalgebra::Point3::new(
+                    -0.005 + 0.055 * i as f64 / 29.0,
+                    0.0,
+                    -0.016 + 0.032 * k as f64 / 29.0,
+                );
+                let c = crate::ContactLoad::push(link, p, n, 1.0);
+                let sensed = m.press(&c, &mut pressure).nearest;
+                assert_eq!(m.covering(link, &p), sensed, "{p:?}");
+                if sensed.is_some() { on += 1 } else { off += 1 }
+            }
+        }
+        assert!(on > 50 && off > 50, "{on} covered, {off} bare");
+    }
 }

@@ -69,10 +69,11 @@ fn run(scene: &Scenario, seconds: f64) -> Pressed {
     while runner.time() < seconds && !runner.is_finished() {
         runner.step(&mut plant).unwrap();
         let state = &runner.task().state(runner.current()).name;
-        if state == "press" && runner.time_in_state() > 1.5 {
-            if let ForceReading::Force(f) = runner.forces()[pad.index()] {
-                pad_force.push(f);
-            }
+        if state == "press"
+            && runner.time_in_state() > 1.5
+            && let ForceReading::Force(f) = runner.forces()[pad.index()]
+        {
+            pad_force.push(f);
         }
     }
     Pressed {
