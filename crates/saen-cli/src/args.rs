@@ -34,6 +34,37 @@ pub enum Command {
     Touch(TouchArgs),
     /// Plot a run record (.mcap): State timeline, forces, E, joints, hand postures (PNG + SVG).
     Plot(PlotArgs),
+    /// Run N randomized variants of a task's scenario in parallel and judge
+    /// each by the scenario's outcomes: success rate, interval, worst variant.
+    Sweep(SweepArgs),
+}
+
+/// `saen sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The task file (TOML).
+    pub task: PathBuf,
+    /// Scenario file (default: the task's `scenario`).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Number of variants (indices 0 to N−1).
+    #[arg(long)]
+    pub variants: u64,
+    /// Seed the variants are drawn from.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Worker threads (default: the available cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Simulated time per variant (s).
+    #[arg(long, default_value_t = 40.0)]
+    pub until: f64,
+    /// Write the results as JSON here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// No line per finished variant while running.
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 /// `saen plot`.
@@ -98,6 +129,12 @@ pub struct RunArgs {
     /// Pace the run to wall-clock time (default: as fast as possible).
     #[arg(long)]
     pub realtime: bool,
+    /// Run variant K of the scenario's `[sweep]` (as `saen sweep` ran it).
+    #[arg(long, value_name = "K")]
+    pub variant: Option<u64>,
+    /// The seed of `--variant` (as given to `saen sweep`).
+    #[arg(long, default_value_t = 0, requires = "variant")]
+    pub seed: u64,
     /// No progress line.
     #[arg(long, short)]
     pub quiet: bool,

@@ -36,6 +36,9 @@
 //!   capsules, cylinders, compounds, scissors on a pivot, paper that records
 //!   cuts, soft sponges), initial poses, and a scripted operator (place,
 //!   press, remove; at a time or on entering a SAEN state), from TOML.
+//! * **Sweeps** ([`sweep`]): variants of a scenario drawn from its
+//!   `[sweep]` ranges, run in parallel and judged by its `[[outcomes]]`
+//!   ([`sweep::run_variant`] is the one per-variant function).
 //!
 //! What it is not: no controller, no touch model (taxels, spread, scan
 //! period), no run records. Frames: the world frame is z up; every pose and
@@ -70,6 +73,7 @@ mod plant;
 pub mod scenario;
 mod shapes;
 mod sim;
+pub mod sweep;
 mod task_plant;
 
 pub use config::{ContactConfig, ServoConfig, SimConfig};

@@ -8,6 +8,7 @@ mod model;
 mod plot;
 mod run;
 mod solve;
+mod sweep;
 mod touch;
 
 use std::process::ExitCode;
@@ -28,5 +29,6 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Touch(a) => touch::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Solve(a) => solve::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Plot(a) => plot::run(&a).map(|()| ExitCode::SUCCESS),
+        Command::Sweep(a) => sweep::run(&a),
     }
 }

@@ -51,6 +51,8 @@
 //! (N·m·s/rad, default 0), `hinge = [x, y, z]` (world axis: a hinge
 //! instead of a ball joint), `weld = true` (no free axis). Paper: `width`, `height`, `plane_tolerance`,
 //! `resolution`, `scissors`. Sponge: `size`, `mass`, `stiffness_scale`.
+//! `[sweep]` (ranges for `saen sweep`) is described in `sweep.rs`,
+//! `[[outcomes]]` (success thresholds) in `outcomes.rs`.
 
 use std::path::Path;
 
@@ -73,6 +75,8 @@ pub const SCENARIO_KEYS: &[&str] = &[
     "objects",
     "operator",
     "metrics",
+    "sweep",
+    "outcomes",
 ];
 
 fn pose(v: Option<Value<'_>>) -> Option<IsometryMatrix3<f64>> {
@@ -438,6 +442,25 @@ fn read(root: &TableReader<'_>) -> Option<Scenario> {
         .iter()
         .map(super::metrics::metric)
         .collect();
+    // `[sweep]` and `[[outcomes]]` name materials, objects, operator
+    // subjects and metrics: read them against what did parse, so that their
+    // problems are reported together with the others.
+    let known = Scenario {
+        materials: materials.iter().flatten().cloned().collect(),
+        objects: objects.iter().flatten().cloned().collect(),
+        operator: operator.iter().flatten().cloned().collect(),
+        metrics: metrics.iter().flatten().cloned().collect(),
+        ..Scenario::default()
+    };
+    let sweep = match root.get("sweep").and_then(|v| v.table()) {
+        Some(t) => super::sweep::sweep(&t, &known),
+        None => Some(super::SweepSpec::default()),
+    };
+    let outcomes: Vec<Option<super::OutcomeSpec>> = root
+        .tables("outcomes")
+        .iter()
+        .map(|t| super::outcomes::outcome(t, &known.metrics))
+        .collect();
     Some(Scenario {
         name,
         robot: robot?,
@@ -446,6 +469,8 @@ fn read(root: &TableReader<'_>) -> Option<Scenario> {
         objects: objects.into_iter().collect::<Option<_>>()?,
         operator: operator.into_iter().collect::<Option<_>>()?,
         metrics: metrics.into_iter().collect::<Option<_>>()?,
+        sweep: sweep?,
+        outcomes: outcomes.into_iter().collect::<Option<_>>()?,
     })
 }
 

@@ -36,6 +36,11 @@ pub enum MetricKind {
         /// Height above its initial position (m).
         height: f64,
     },
+    /// The angle of an object's joint (rad), e.g. `scissors/pivot`'s opening.
+    JointAngle {
+        /// Joint name, `<object>/<joint>`.
+        joint: String,
+    },
     /// 1 when a body is in contact (non-zero force) with every body listed, else 0.
     Touching {
         /// The body.
@@ -83,6 +88,9 @@ pub(crate) fn metric(t: &TableReader<'_>) -> Option<MetricSpec> {
             body: t.require("body")?.str()?.to_string(),
             height: t.require("height")?.non_negative()?,
         },
+        "joint_angle" => MetricKind::JointAngle {
+            joint: t.require("joint")?.str()?.to_string(),
+        },
         "touching" => {
             let body = t.require("body").and_then(|v| v.str());
             let with: Option<Vec<String>> = t
@@ -99,7 +107,7 @@ pub(crate) fn metric(t: &TableReader<'_>) -> Option<MetricSpec> {
         other => {
             kind_v.error_with_help(
                 format!("unknown metric kind `{other}`"),
-                "kinds are cut_length, distance, lifted, touching",
+                "kinds are cut_length, distance, joint_angle, lifted, touching",
             );
             t.entries();
             return None;

@@ -10,6 +10,8 @@ mod file;
 mod metrics;
 mod objects;
 mod operator;
+mod outcomes;
+mod sweep;
 
 pub use file::SCENARIO_KEYS;
 pub use metrics::{BodyPointSpec, MetricKind, MetricSpec};
@@ -17,6 +19,8 @@ pub use objects::{
     Material, ObjectKind, ObjectSpec, PaperSpec, Part, ScissorsSpec, SpongeSpec, StaticBody,
 };
 pub use operator::{Action, OperatorStep, Seat, Trigger};
+pub use outcomes::{OutcomeSpec, Statistic};
+pub use sweep::{Interval, PlacementRange, Sample, SweepSpec, Variant, uniform};
 
 use nalgebra::IsometryMatrix3;
 
@@ -80,6 +84,11 @@ pub struct Scenario {
     pub operator: Vec<OperatorStep>,
     /// Task metrics to compute while running.
     pub metrics: Vec<MetricSpec>,
+    /// Ranges the variants of a sweep are drawn from (`[sweep]`).
+    pub sweep: SweepSpec,
+    /// What counts as success (`[[outcomes]]`), judged by `saen run` and
+    /// `saen sweep` alike.
+    pub outcomes: Vec<OutcomeSpec>,
 }
 
 impl Scenario {

@@ -26,6 +26,10 @@ pub(crate) enum MetricState {
         body: RigidBodyHandle,
         with: Vec<RigidBodyHandle>,
     },
+    /// Index into `Sim::objects` of the object whose pivot it is.
+    JointAngle {
+        object: usize,
+    },
 }
 
 impl Sim {
@@ -70,6 +74,24 @@ impl Sim {
                         start_z,
                         height: *height,
                     }
+                }
+                MetricKind::JointAngle { joint } => {
+                    let found = self.objects.iter().position(|o| {
+                        o.pivot.as_ref().is_some_and(|p| p.name == *joint)
+                    });
+                    let Some(object) = found else {
+                        let names = self.objects.iter().filter_map(|o| o.pivot.as_ref());
+                        return Err(SimError::Unknown {
+                            kind: "object joint",
+                            name: joint.clone(),
+                            suggestion: saen_model::config::did_you_mean(
+                                joint,
+                                names.map(|p| p.name.as_str()),
+                            )
+                            .map(str::to_string),
+                        });
+                    };
+                    MetricState::JointAngle { object }
                 }
                 MetricKind::Touching { body, with } => {
                     let h = |n: &str| self.metric_body(n).map(|id| self.bodies[id.0].handle);
@@ -135,6 +157,11 @@ impl Sim {
                     MetricState::Touching { body, with } => {
                         f64::from(u8::from(with.iter().all(|w| self.touching(*body, *w))))
                     }
+                    MetricState::JointAngle { object } => self.objects[*object]
+                        .pivot
+                        .as_ref()
+                        .and_then(|p| self.pivot_angle(p))
+                        .unwrap_or(f64::NAN),
                 };
                 (name.as_str(), v)
             })

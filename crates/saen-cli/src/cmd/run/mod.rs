@@ -14,6 +14,7 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressStyle};
 use miette::{IntoDiagnostic, Result, miette};
 use saen_model::config::Diagnostics;
+use saen_sim::sweep::OutcomeJudge;
 use saen_sim::{Scenario, Sim, SimConfig, SimPlant};
 use saen_task::TaskError;
 use saen_task::file::load_task;
@@ -63,6 +64,8 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         return Err(miette!("--until must be a positive number of seconds"));
     }
     let (task, scenario) = load(args)?;
+    let scenario = super::sweep::variant_for_run(scenario, args.variant, args.seed);
+    let mut judge = OutcomeJudge::new(&scenario).map_err(|e| miette!("{e}"))?;
     let sim = Sim::new(&task.robot, &scenario, SimConfig::default()).map_err(|e| miette!("{e}"))?;
     let mut plant = SimPlant::new(sim, &SensorConfig::default()).map_err(|e| miette!("{e}"))?;
     let record_path: Option<PathBuf> = args
@@ -110,6 +113,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         } else {
             metrics.update(plant.time(), plant.sim(), |_, _, _| Ok(()))?;
         }
+        judge.observe(plant.time(), &plant.sim().metrics());
         match outcome {
             Ok(CycleOutcome::Finished) => {
                 end = RunEnd::Terminal(runner.current());
@@ -135,6 +139,10 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     }
     bar.finish_and_clear();
     let wall_s = wall.elapsed().as_secs_f64();
+    let outcomes = judge.finish();
+    if let Some(rec) = recording.as_mut() {
+        super::sweep::record_outcomes(&outcomes, plant.time(), |t, n, v| rec.metric(t, n, v))?;
+    }
     let record_summary = match recording {
         Some(rec) => Some(rec.finish()?),
         None => None,
@@ -150,6 +158,9 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             &metrics
         )
     );
+    if !outcomes.items.is_empty() {
+        print!("{outcomes}");
+    }
     if let Some(s) = &record_summary {
         println!(
             "record: {} ({} messages, {} chunks)",
