@@ -116,7 +116,7 @@ fn table(report: &SweepReport) -> String {
         let result = if r.success() { "pass" } else { "FAIL" };
         let _ = write!(out, "{:>7}  {result:<6}", r.index);
         for (o, l) in r.outcomes.items.iter().zip(&labels) {
-            let v = format!("{:.4}{}", o.value, if o.passed { " " } else { "!" });
+            let v = format!("{}{}", o.value_text(), if o.passed { " " } else { "!" });
             let _ = write!(out, "  {v:>w$}", w = l.len().max(10) + 1);
         }
         if let VariantEnd::Error(e) = &r.end {
@@ -125,6 +125,24 @@ fn table(report: &SweepReport) -> String {
         out.push('\n');
     }
     out
+}
+
+/// `label k/n` for each outcome: in how many variants it passed.
+fn per_outcome(report: &SweepReport) -> Vec<String> {
+    let n = report.runs.len();
+    let Some(first) = report.runs.first() else {
+        return Vec::new();
+    };
+    (0..first.outcomes.items.len())
+        .map(|i| {
+            let k = report
+                .runs
+                .iter()
+                .filter(|r| r.outcomes.items.get(i).is_some_and(|o| o.passed))
+                .count();
+            format!("{} {k}/{n}", first.outcomes.items[i].spec.label())
+        })
+        .collect()
 }
 
 fn summary(args: &SweepArgs, report: &SweepReport) -> String {
@@ -139,6 +157,7 @@ fn summary(args: &SweepArgs, report: &SweepReport) -> String {
         100.0 * lo,
         100.0 * hi
     );
+    let _ = writeln!(out, "per outcome: {}", per_outcome(report).join(", "));
     if let Some(w) = report.worst() {
         let failed: Vec<String> = w
             .outcomes
@@ -147,9 +166,9 @@ fn summary(args: &SweepArgs, report: &SweepReport) -> String {
             .filter(|o| !o.passed)
             .map(|o| {
                 format!(
-                    "{} {:.4} (asks {})",
+                    "{} {} (asks {})",
                     o.spec.label(),
-                    o.value,
+                    o.value_text(),
                     o.spec.threshold_text()
                 )
             })
@@ -217,6 +236,7 @@ fn to_json(args: &SweepArgs, report: &SweepReport) -> serde_json::Value {
         "successes": report.successes(),
         "rate": report.rate(),
         "wilson95": [lo, hi],
+        "per_outcome": per_outcome(report),
         "worst": report.worst().map(|w| json!({
             "index": w.index,
             "seed": w.seed,

@@ -120,4 +120,16 @@ fn issue_7_chopsticks_40_s_outcomes() {
         }
     }
     assert!(tight >= 10, "{tight} closings reach 5 mm");
+    // The scenario's own [[outcomes]], as `saen run` judged and recorded
+    // them. The sponge held ≥ 2 s is not met today (docs/experiments.md):
+    // its verdict is recorded and not asserted.
+    for label in [
+        "tip_gap_m.cycles",
+        "upper_offset_m.max",
+        "lower_offset_m.max",
+    ] {
+        let (value, passed) = crate::sweep::recorded_outcome(&rec, label);
+        assert!(passed, "{label}: {value}");
+    }
+    crate::sweep::recorded_outcome(&rec, "sponge_picked.longest_s");
 }

@@ -10,4 +10,5 @@ mod plot;
 mod run;
 mod scissors;
 mod solve;
+mod sweep;
 mod touch;

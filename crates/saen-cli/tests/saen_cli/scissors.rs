@@ -90,4 +90,9 @@ fn issue_7_scissors_40_s_outcomes() {
         .map(|m| m.value)
         .fold(0.0, f64::max);
     assert!(cut >= 0.05, "cut {cut} m");
+    // The scenario's own [[outcomes]], as `saen run` judged and recorded them.
+    for label in ["pivot_angle_rad.cycles", "cut_length_m.final"] {
+        let (value, passed) = crate::sweep::recorded_outcome(&rec, label);
+        assert!(passed, "{label}: {value}");
+    }
 }

@@ -70,14 +70,24 @@ impl Outcomes {
     }
 }
 
+impl OutcomeResult {
+    /// The value as text: a count without decimals, else 4 decimals.
+    pub fn value_text(&self) -> String {
+        match self.spec.of {
+            Statistic::Cycles { .. } => format!("{:.0}", self.value),
+            _ => format!("{:.4}", self.value),
+        }
+    }
+}
+
 impl fmt::Display for OutcomeResult {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} {:<28} {:>10.4}  (asks {})",
+            "{} {:<28} {:>10}  (asks {})",
             if self.passed { "pass" } else { "FAIL" },
             self.spec.label(),
-            self.value,
+            self.value_text(),
             self.spec.threshold_text()
         )
     }

@@ -12,3 +12,4 @@ mod plant;
 mod press;
 mod scenario;
 mod support;
+mod sweep;
