@@ -48,7 +48,11 @@ fn issue_10_sweep_reports_rate_interval_and_a_worst_variant_that_replays() {
         out_path.to_str().unwrap(),
     ]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
-    assert!(out.stdout.contains("Wilson 95 % interval"), "{}", out.stdout);
+    assert!(
+        out.stdout.contains("Wilson 95 % interval"),
+        "{}",
+        out.stdout
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out_path).unwrap()).unwrap();
     let runs = json["runs"].as_array().unwrap();
@@ -64,7 +68,11 @@ fn issue_10_sweep_reports_rate_interval_and_a_worst_variant_that_replays() {
         replay.starts_with(&format!("saen run {TASK} --variant {worst} --seed 4")),
         "{replay}"
     );
-    assert!(out.stdout.contains(&format!("replay: {replay}")), "{}", out.stdout);
+    assert!(
+        out.stdout.contains(&format!("replay: {replay}")),
+        "{}",
+        out.stdout
+    );
     let swept = runs[worst]["outcomes"]
         .as_array()
         .unwrap()
@@ -95,7 +103,11 @@ fn issue_10_sweep_reports_rate_interval_and_a_worst_variant_that_replays() {
         "{}",
         run.stdout
     );
-    assert!(run.stdout.contains("outcomes: 1/4 passed"), "{}", run.stdout);
+    assert!(
+        run.stdout.contains("outcomes: 1/4 passed"),
+        "{}",
+        run.stdout
+    );
     let rec = Record::read(&rec_path).unwrap();
     let (replayed, passed) = recorded_outcome(&rec, "lower_offset_m.max");
     assert!(passed);
@@ -117,5 +129,9 @@ fn issue_10_sweep_refuses_a_scenario_without_outcomes() {
     assert!(out.stderr.contains("no [[outcomes]]"), "{}", out.stderr);
     let out = saen(&["sweep", TASK, "--variants", "0"]);
     assert_ne!(out.code, 0);
-    assert!(out.stderr.contains("--variants must be at least 1"), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("--variants must be at least 1"),
+        "{}",
+        out.stderr
+    );
 }

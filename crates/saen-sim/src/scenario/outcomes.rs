@@ -113,7 +113,10 @@ fn statistic(t: &TableReader<'_>) -> Option<Statistic> {
             let (low, high) = (low?, high?);
             if low >= high {
                 t.diags().error(
-                    format!("`{}`: `low` ({low}) must be below `high` ({high})", t.path()),
+                    format!(
+                        "`{}`: `low` ({low}) must be below `high` ({high})",
+                        t.path()
+                    ),
                     Some(t.span()),
                 );
                 return None;

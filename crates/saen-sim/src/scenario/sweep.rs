@@ -188,7 +188,11 @@ impl Scenario {
         }
         for (name, r) in &self.sweep.timing_s {
             let d = draw(format!("timing/{name}"), r);
-            for step in s.operator.iter_mut().filter(|st| subject(&st.action) == name) {
+            for step in s
+                .operator
+                .iter_mut()
+                .filter(|st| subject(&st.action) == name)
+            {
                 shift_trigger(&mut step.trigger, d);
             }
         }
@@ -196,7 +200,10 @@ impl Scenario {
             let mut dp = Vector3::zeros();
             let mut rpy = [0.0; 3];
             for i in 0..3 {
-                dp[i] = draw(format!("placement/{}/{}", p.object, AXES[i]), &p.position_mm[i]);
+                dp[i] = draw(
+                    format!("placement/{}/{}", p.object, AXES[i]),
+                    &p.position_mm[i],
+                );
             }
             for i in 0..3 {
                 rpy[i] = draw(

@@ -76,9 +76,10 @@ impl Sim {
                     }
                 }
                 MetricKind::JointAngle { joint } => {
-                    let found = self.objects.iter().position(|o| {
-                        o.pivot.as_ref().is_some_and(|p| p.name == *joint)
-                    });
+                    let found = self
+                        .objects
+                        .iter()
+                        .position(|o| o.pivot.as_ref().is_some_and(|p| p.name == *joint));
                     let Some(object) = found else {
                         let names = self.objects.iter().filter_map(|o| o.pivot.as_ref());
                         return Err(SimError::Unknown {

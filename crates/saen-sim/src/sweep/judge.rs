@@ -257,7 +257,17 @@ mod tests {
 
     #[test]
     fn statistics_follow_their_definitions() {
-        let samples = [f64::NAN, 0.04, 0.002, 0.031, 0.029, 0.004, 0.03, 0.01, f64::NAN];
+        let samples = [
+            f64::NAN,
+            0.04,
+            0.002,
+            0.031,
+            0.029,
+            0.004,
+            0.03,
+            0.01,
+            f64::NAN,
+        ];
         let o = judge(
             vec![
                 spec(Statistic::Final, Some(0.0), None),

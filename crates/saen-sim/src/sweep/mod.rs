@@ -87,13 +87,9 @@ impl SweepReport {
     /// outcome, a failed outcome before a narrow pass); ties go to the
     /// lowest index.
     pub fn worst(&self) -> Option<&VariantRun> {
-        self.runs.iter().reduce(|w, r| {
-            if r.margin() < w.margin() {
-                r
-            } else {
-                w
-            }
-        })
+        self.runs
+            .iter()
+            .reduce(|w, r| if r.margin() < w.margin() { r } else { w })
     }
 }
 
@@ -109,8 +105,11 @@ pub fn sweep(
 ) -> SweepReport {
     let wall = Instant::now();
     let next = AtomicU64::new(0);
-    let slots: Mutex<Vec<Option<VariantRun>>> =
-        Mutex::new(vec![None; usize::try_from(options.variants).unwrap_or(usize::MAX)]);
+    let slots: Mutex<Vec<Option<VariantRun>>> = Mutex::new(vec![
+        None;
+        usize::try_from(options.variants)
+            .unwrap_or(usize::MAX)
+    ]);
     let jobs = options.jobs.max(1).min(options.variants.max(1) as usize);
     std::thread::scope(|s| {
         for _ in 0..jobs {
@@ -151,7 +150,10 @@ mod tests {
     fn wilson_matches_published_values() {
         // Newcombe (1998), table I: 81/263 → 0.2553–0.3662.
         let (lo, hi) = wilson_interval(81, 263, Z_95);
-        assert!((lo - 0.2553).abs() < 5e-4 && (hi - 0.3662).abs() < 5e-4, "{lo} {hi}");
+        assert!(
+            (lo - 0.2553).abs() < 5e-4 && (hi - 0.3662).abs() < 5e-4,
+            "{lo} {hi}"
+        );
         // 20/20 → 0.8389–1 (the rule-of-three region).
         let (lo, hi) = wilson_interval(20, 20, Z_95);
         assert!((lo - 0.8389).abs() < 5e-4 && hi == 1.0, "{lo} {hi}");

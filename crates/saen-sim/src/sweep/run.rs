@@ -63,11 +63,7 @@ impl VariantRun {
 /// Runs `task` on `scenario` for `until` simulated seconds (or to a terminal
 /// State) and judges the scenario's outcomes: the same loop and judge as
 /// `saen run`, without progress, pacing or record.
-pub fn run_variant(
-    task: Task,
-    scenario: &Scenario,
-    until: f64,
-) -> (Outcomes, VariantEnd, f64) {
+pub fn run_variant(task: Task, scenario: &Scenario, until: f64) -> (Outcomes, VariantEnd, f64) {
     let judge = match OutcomeJudge::new(scenario) {
         Ok(j) => j,
         Err(e) => return (Outcomes::default(), VariantEnd::Error(e.to_string()), 0.0),

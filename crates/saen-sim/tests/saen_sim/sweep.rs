@@ -94,7 +94,10 @@ rotation_deg = [-3, 3]
     assert_eq!(v.scenario.materials[0].friction, mu);
     let dt = get("timing/cube");
     // Both steps on the cube shift together; `at` and `delay` stay ≥ 0.
-    match (&v.scenario.operator[0].trigger, &v.scenario.operator[1].trigger) {
+    match (
+        &v.scenario.operator[0].trigger,
+        &v.scenario.operator[1].trigger,
+    ) {
         (
             saen_sim::scenario::Trigger::OnEnterState { delay, .. },
             saen_sim::scenario::Trigger::At(at),
