@@ -9,6 +9,7 @@ mod model;
 mod plot;
 mod run;
 mod solve;
+mod sweep;
 mod touch;
 
 use std::process::ExitCode;
@@ -30,5 +31,6 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Solve(a) => solve::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Plot(a) => plot::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Emulate(a) => emulate::run(&a).map(|()| ExitCode::SUCCESS),
+        Command::Sweep(a) => sweep::run(&a),
     }
 }

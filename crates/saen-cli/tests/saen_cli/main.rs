@@ -11,4 +11,5 @@ mod plot;
 mod run;
 mod scissors;
 mod solve;
+mod sweep;
 mod touch;

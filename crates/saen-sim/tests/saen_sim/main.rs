@@ -13,3 +13,4 @@ mod press;
 mod scenario;
 mod support;
 mod touch;
+mod sweep;

@@ -3,6 +3,7 @@
 
 use saen_record::{BodyPose, ContactSample, ObjectJoint, OperatorEvent, RecordConfig};
 use saen_session::{CycleView, Observer, ObserverError, Plant, Recording, SessionEnd};
+use saen_sim::sweep::{OutcomeJudge, Outcomes};
 use saen_sim::{Sim, SimPlant};
 
 const WHO: &str = "run record";
@@ -50,15 +51,21 @@ pub struct SimObserver {
     objects_every: u64,
     /// Operator steps already written to `/saen/operator`.
     operator_written: usize,
+    /// Judges the scenario's `[[outcomes]]` from the metrics, every cycle.
+    judge: OutcomeJudge,
+    /// The verdicts, once the session has ended.
+    pub outcomes: Option<Outcomes>,
 }
 
 impl SimObserver {
-    pub fn new(recording: Option<Recording>) -> Self {
+    pub fn new(recording: Option<Recording>, judge: OutcomeJudge) -> Self {
         Self {
             recording,
             metrics: Metrics::default(),
             objects_every: u64::from(RecordConfig::default().transforms_every.max(1)),
             operator_written: 0,
+            judge,
+            outcomes: None,
         }
     }
 
@@ -140,6 +147,7 @@ impl Observer<SimPlant> for SimObserver {
         }
         self.contacts_and_operator(c.runner.time(), c.plant)
             .map_err(err)?;
+        self.judge.observe(c.plant.time(), &sim.metrics());
         let mut rec = self.recording.as_mut().and_then(Recording::recorder_mut);
         self.metrics
             .update(c.plant.time(), sim, |t, n, v| match rec.as_mut() {
@@ -149,7 +157,16 @@ impl Observer<SimPlant> for SimObserver {
             .map_err(err)
     }
 
-    fn finish(&mut self, _end: &SessionEnd) -> Result<(), ObserverError> {
+    fn finish(&mut self, end: &SessionEnd) -> Result<(), ObserverError> {
+        let outcomes = self.judge.finish();
+        // The verdicts go on `/saen/metrics` before the record is finalized.
+        if let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) {
+            crate::cmd::sweep::record_outcomes(&outcomes, end.plant_time, |t, n, v| {
+                rec.metric(t, n, v).map_err(|e| miette::miette!("{e}"))
+            })
+            .map_err(|e| ObserverError::new(WHO, e.to_string()))?;
+        }
+        self.outcomes = Some(outcomes);
         match self.recording.as_mut() {
             Some(r) => r.finalize().map_err(|e| ObserverError::new(WHO, e)),
             None => Ok(()),

@@ -14,6 +14,7 @@ use saen_record::{RecordConfig, RunInfo};
 use saen_session::{
     Observer, Pacing, Progress, Recording, SessionEnd, SessionOptions, StopFlag, run_session,
 };
+use saen_sim::sweep::OutcomeJudge;
 use saen_sim::{Scenario, Sim, SimConfig, SimPlant};
 use saen_task::TaskError;
 use saen_task::file::load_task;
@@ -75,6 +76,8 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         return hardware::run(args, task);
     }
     let scenario = load_scenario(args, &task)?;
+    let scenario = super::sweep::variant_for_run(scenario, args.variant, args.seed);
+    let judge = OutcomeJudge::new(&scenario).map_err(|e| miette!("{e}"))?;
     let sim = Sim::new(&task.robot, &scenario, SimConfig::default()).map_err(|e| miette!("{e}"))?;
     let mut plant = SimPlant::new(sim, &SensorConfig::default()).map_err(|e| miette!("{e}"))?;
     let record_path = record_path(args)?;
@@ -90,7 +93,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         ),
         None => None,
     };
-    let mut sim_observer = SimObserver::new(recording);
+    let mut sim_observer = SimObserver::new(recording, judge);
     let mut progress = Progress::new(&runner, args.until, args.quiet);
     let pacing = if args.realtime {
         Pacing::RealTime
@@ -115,6 +118,9 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             "simulated"
         )
     );
+    if let Some(outcomes) = sim_observer.outcomes.as_ref().filter(|o| !o.items.is_empty()) {
+        print!("{outcomes}");
+    }
     let summary = sim_observer.recording.as_ref().and_then(Recording::summary);
     finish(args, &end, summary, record_path.as_deref())
 }
