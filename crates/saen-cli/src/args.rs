@@ -26,7 +26,9 @@ pub enum Command {
     Bench(BenchArgs),
     /// One-shot analysis of an action: θ̇, E, rank and each point's share.
     Solve(SolveArgs),
-    /// Load and validate a task file without running it (exit 1 on errors).
+    /// Validate a task file (and its scenario), a scenario, a hand
+    /// description, a URDF or touch settings, or every such file in a folder,
+    /// without running anything (exit 1 on errors).
     Check(CheckArgs),
     /// Draw a task's State network (DOT, Mermaid or SVG).
     Graph(GraphArgs),
@@ -49,7 +51,8 @@ pub struct PlotArgs {
 /// `saen check`.
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The task file (TOML).
+    /// The file (its kind is recognised) or a folder (every `.toml` and
+    /// `.urdf` file in it).
     pub task: PathBuf,
 }
 

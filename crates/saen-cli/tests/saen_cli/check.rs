@@ -36,3 +36,84 @@ fn graph_draws_states_and_events() {
         "{svg}"
     );
 }
+
+#[test]
+fn issue_16_check_recognises_a_scenario_file() {
+    let out = saen(&["check", "tasks/scissors.scenario.toml"]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stdout
+            .contains("ok — scenario `scissors`: robot left-hand-arm"),
+        "{}",
+        out.stdout
+    );
+}
+
+#[test]
+fn issue_16_check_of_a_folder_checks_every_file_in_it() {
+    let out = saen(&["check", "tasks/"]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    // Two tasks (each also checks its scenario) and the two scenarios.
+    assert_eq!(
+        out.stdout.matches("ok — scenario").count(),
+        4,
+        "{}",
+        out.stdout
+    );
+    assert!(
+        out.stdout
+            .contains("tasks/: 4 file(s) checked: 4 ok, 0 with errors; 0 skipped"),
+        "{}",
+        out.stdout
+    );
+}
+
+#[test]
+fn issue_16_check_says_what_kind_of_file_it_expected() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("what.toml");
+    std::fs::write(&p, "answer = 42\n").unwrap();
+    std::fs::write(dir.path().join("notes.txt"), "hello").unwrap();
+    let out = saen(&["check", p.to_str().unwrap()]);
+    assert_eq!(out.code, 1);
+    assert!(
+        out.stderr
+            .contains("not a file saen knows; expected a task file"),
+        "{}",
+        out.stderr
+    );
+    let out = saen(&["check", dir.path().to_str().unwrap()]);
+    assert_eq!(out.code, 1);
+    assert!(out.stderr.contains("notes.txt: skipped"), "{}", out.stderr);
+    assert!(
+        out.stdout.contains("0 ok, 1 with errors; 1 skipped"),
+        "{}",
+        out.stdout
+    );
+}
+
+#[test]
+fn issue_15_check_opens_the_scenario_and_finds_an_unknown_on_enter_state() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let task = std::fs::read_to_string(format!("{root}/examples/tasks/press.toml")).unwrap();
+    std::fs::write(dir.path().join("press.toml"), task).unwrap();
+    let scenario =
+        std::fs::read_to_string(format!("{root}/examples/tasks/press.scenario.toml")).unwrap();
+    std::fs::write(
+        dir.path().join("press.scenario.toml"),
+        format!(
+            "{scenario}\n[[operator]]\non_enter = \"pres\"\naction = \"press\"\nlocation = \"index.tip\"\nforce = 1.0\nduration = 0.1\n"
+        ),
+    )
+    .unwrap();
+    let out = saen(&["check", dir.path().join("press.toml").to_str().unwrap()]);
+    assert_eq!(out.code, 1, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stderr.contains(
+            "operator step 1: `on_enter = \"pres\"` is not a State of the task (did you mean `press`?)"
+        ),
+        "{}",
+        out.stderr
+    );
+}

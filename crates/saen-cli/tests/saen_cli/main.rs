@@ -4,6 +4,7 @@
 mod check;
 mod chopsticks;
 mod common;
+mod docs;
 mod jacobian;
 mod model;
 mod plot;

@@ -1,16 +1,16 @@
-//! `saen check`: load and validate a task file; every problem at once.
+//! `saen check` on a task file: load and validate it (every problem at
+//! once), then the scenario it names, checked against the task.
 
-use std::process::ExitCode;
+use std::path::Path;
 
-use miette::{Result, miette};
 use saen_model::config::Severity;
 use saen_task::TaskError;
 use saen_task::file::load_task;
 
-use crate::args::CheckArgs;
+use super::{Verdict, scenario};
 
-pub fn run(args: &CheckArgs) -> Result<ExitCode> {
-    match load_task(&args.task) {
+pub fn check(path: &Path) -> Verdict {
+    match load_task(path) {
         Ok(loaded) => {
             let warnings = saen_model::config::Diagnostics {
                 source: loaded.source.clone(),
@@ -24,7 +24,7 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode> {
             let points: usize = t.states.iter().map(|s| s.action.points.len()).sum();
             println!(
                 "{}: ok — {} states, {} control points, {} events, {} locations on {} ({} DOF); {} warning(s)",
-                args.task.display(),
+                path.display(),
                 t.states.len(),
                 points,
                 events,
@@ -33,7 +33,10 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode> {
                 t.robot.model.dof(),
                 warnings.items.len()
             );
-            Ok(ExitCode::SUCCESS)
+            match &t.scenario {
+                Some(s) => scenario::check_for_task(s, t),
+                None => Verdict::Ok,
+            }
         }
         Err(TaskError::File { diagnostics }) => {
             eprintln!("{diagnostics}");
@@ -45,10 +48,13 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode> {
                 .count();
             eprintln!(
                 "{}: {errors} error(s), {warnings} warning(s)",
-                args.task.display()
+                path.display()
             );
-            Ok(ExitCode::FAILURE)
+            Verdict::Errors
         }
-        Err(e) => Err(miette!("{e}")),
+        Err(e) => {
+            eprintln!("error: {}: {e}", path.display());
+            Verdict::Errors
+        }
     }
 }
