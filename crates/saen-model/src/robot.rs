@@ -33,7 +33,7 @@ pub struct Robot {
 }
 
 fn read(path: &Path) -> Result<String, ModelError> {
-    std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+    crate::config::read_text(path).map_err(|source| ModelError::Io {
         path: path.to_path_buf(),
         source,
     })

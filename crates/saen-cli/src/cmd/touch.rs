@@ -20,7 +20,7 @@ use crate::parse;
 fn settings(args: &TouchArgs) -> Result<TouchConfig> {
     match &args.config {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
+            let text = saen_model::config::read_text(path)
                 .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
             TouchConfig::from_toml(&Source::new(path.display().to_string(), text))
                 .map_err(|e| miette!("{e}"))
@@ -63,7 +63,7 @@ fn pressed_frame(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Resul
 
 fn frame_of(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Result<Option<TouchFrame>> {
     if let Some(path) = &args.frame {
-        let text = std::fs::read_to_string(path)
+        let text = saen_model::config::read_text(path)
             .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
         let (frame, _) = frame_from_json(
             &text,

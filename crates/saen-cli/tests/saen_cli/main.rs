@@ -5,6 +5,7 @@ mod check;
 mod chopsticks;
 mod common;
 mod docs;
+mod hardening;
 mod jacobian;
 mod model;
 mod plot;

@@ -9,11 +9,16 @@
 //! snippets by the CLI).
 
 mod diagnostic;
+mod limits;
 mod reader;
 mod source;
 mod suggest;
 
 pub use diagnostic::{Collector, Diagnostic, Diagnostics, Severity};
+pub use limits::{
+    MAX_FILE_BYTES, MAX_TOML_DEPTH, MAX_XML_DEPTH, read_text, read_text_limited, toml_depth,
+    xml_depth,
+};
 pub use reader::{TableReader, Value, parse_document};
 pub use source::Source;
 pub use suggest::{did_you_mean, edit_distance};

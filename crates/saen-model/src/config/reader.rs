@@ -14,6 +14,18 @@ use super::{Collector, Diagnostic, Source, did_you_mean};
 /// (possibly partial) root table; callers read it even when syntax errors
 /// were found, so that later problems are reported too.
 pub fn parse_document<'i>(source: &'i Source, diags: &Collector) -> Spanned<DeTable<'i>> {
+    // The TOML parser recurses per nesting level: a file nested 20,000
+    // levels deep would overflow the stack, so it is refused unread.
+    if let Some(at) = super::toml_depth(source.text(), super::MAX_TOML_DEPTH) {
+        diags.error(
+            format!(
+                "nested deeper than {} arrays and tables (docs/limits.md); the file was not read",
+                super::MAX_TOML_DEPTH
+            ),
+            Some(at..at + 1),
+        );
+        return Spanned::new(0..0, DeTable::new());
+    }
     let (table, errors) = DeTable::parse_recoverable(source.text());
     for e in errors {
         diags.error(format!("TOML syntax: {}", e.message()), e.span());

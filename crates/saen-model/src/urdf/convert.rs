@@ -209,6 +209,17 @@ fn attach_lines(problems: &mut [Problem], elements: &[ElementPos]) {
 /// Parses URDF text into a validated [`Model`]. `file` names the source in
 /// errors. Every structural problem is reported at once, with lines.
 pub fn model_from_urdf_str(text: &str, file: &str) -> Result<Model, ModelError> {
+    // The XML reader recurses per element level (a stack overflow at
+    // 20,000); a URDF needs 5.
+    if let Some(at) = crate::config::xml_depth(text, crate::config::MAX_XML_DEPTH) {
+        return Err(ModelError::UrdfParse {
+            file: file.to_string(),
+            message: format!(
+                "elements nested deeper than {} levels at byte {at} (docs/limits.md)",
+                crate::config::MAX_XML_DEPTH
+            ),
+        });
+    }
     let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::UrdfParse {
         file: file.to_string(),
         message: e.to_string(),

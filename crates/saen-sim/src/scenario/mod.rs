@@ -10,6 +10,7 @@ mod file;
 mod metrics;
 mod objects;
 mod operator;
+mod validate;
 
 pub use file::SCENARIO_KEYS;
 pub use metrics::{BodyPointSpec, MetricKind, MetricSpec};
@@ -17,6 +18,7 @@ pub use objects::{
     Material, ObjectKind, ObjectSpec, PaperSpec, Part, ScissorsSpec, SpongeSpec, StaticBody,
 };
 pub use operator::{Action, OperatorStep, Seat, Trigger};
+pub use validate::UnknownState;
 
 use nalgebra::IsometryMatrix3;
 

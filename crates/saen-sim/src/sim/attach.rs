@@ -43,6 +43,12 @@ impl Sim {
             object: object.to_string(),
             what,
         };
+        // rapier cannot join a disabled body (it hits `unreachable`).
+        if !self.objects[i].present {
+            return Err(fail(
+                "it is not present (`present = false` and not placed yet, or removed)".into(),
+            ));
+        }
         let Some((_, body, offset)) = self.objects[i].bodies.first().copied() else {
             return Err(fail("it has no body".into()));
         };

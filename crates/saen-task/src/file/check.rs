@@ -83,6 +83,8 @@ pub(crate) fn check_network(task: &Task, states: &[StateIr], diags: &Collector) 
         .enumerate()
         .all(|(i, ir)| task.state(StateId(i)).events.entries.len() == ir.events_written);
     let dt = task.settings.period;
+    super::sanity::check_magnitudes(task, states, diags);
+    super::sanity::check_zero_time_loops(task, states, diags);
     for (i, ir) in states.iter().enumerate() {
         let state = task.state(StateId(i));
         if complete && !reachable[i] {

@@ -4,8 +4,29 @@ use saen_model::config::Value;
 
 use crate::Gain;
 
-/// A gain: `k` (same on all six axes), `[k1..k6]` or `[[..6]; 6]`.
+/// A gain: `k` (same on all six axes), `[k1..k6]` or `[[..6]; 6]`; a
+/// negative one (an eigenvalue with negative real part) is an error: the
+/// loop would push the error up instead of down.
 pub(crate) fn gain(v: &Value<'_>) -> Option<Gain> {
+    let g = gain_any_sign(v)?;
+    let negative = match &g {
+        Gain::Diagonal(d) => d.iter().any(|k| *k < 0.0),
+        Gain::Full(m) => nalgebra::Matrix6::from_fn(|r, c| m[r][c])
+            .complex_eigenvalues()
+            .iter()
+            .any(|l| l.re < 0.0),
+    };
+    if negative {
+        v.error(format!(
+            "`{}` is negative: a negative gain makes the loop diverge",
+            v.path()
+        ));
+        return None;
+    }
+    Some(g)
+}
+
+fn gain_any_sign(v: &Value<'_>) -> Option<Gain> {
     if let Some(items) = v.raw().as_array() {
         let rows = v.array()?;
         if items.iter().all(|i| i.get_ref().is_array()) {

@@ -60,10 +60,24 @@ fn robot_from(value: &str, base: &Path) -> Result<Robot, ModelError> {
     Robot::load(value)
 }
 
+/// The control periods a task file may ask for (s).
+pub const PERIOD_RANGE: (f64, f64) = (1e-4, 0.1);
+
 fn read_settings(root: &TableReader<'_>) -> TaskSettings {
     let mut s = TaskSettings::default();
-    if let Some(p) = root.get("period").and_then(|v| v.positive()) {
-        s.period = p;
+    if let Some(v) = root.get("period")
+        && let Some(p) = v.positive()
+    {
+        // Outside this range a run never ends (1e-300 s) or the controller
+        // sees the hand move centimetres between cycles (docs/limits.md).
+        if (PERIOD_RANGE.0..=PERIOD_RANGE.1).contains(&p) {
+            s.period = p;
+        } else {
+            v.error(format!(
+                "`period` must be between {} s and {} s, found {p:.3e} s (docs/limits.md)",
+                PERIOD_RANGE.0, PERIOD_RANGE.1
+            ));
+        }
     }
     if let Some(g) = root.get("gains").and_then(|v| v.table()) {
         if let Some(k) = g.get("kp").and_then(|v| gain(&v)) {
@@ -250,7 +264,7 @@ fn assemble(
 
 /// Loads and checks a task file. Errors carry every problem found.
 pub fn load_task(path: &Path) -> Result<LoadedTask, TaskError> {
-    let text = std::fs::read_to_string(path).map_err(|e| TaskError::Io {
+    let text = saen_model::config::read_text(path).map_err(|e| TaskError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     })?;

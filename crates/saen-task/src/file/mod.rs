@@ -7,5 +7,6 @@ mod events;
 mod gains;
 mod load;
 mod points;
+mod sanity;
 
-pub use load::{LoadedTask, load_task, load_task_str};
+pub use load::{LoadedTask, PERIOD_RANGE, load_task, load_task_str};

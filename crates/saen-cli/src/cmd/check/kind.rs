@@ -58,6 +58,10 @@ pub fn detect(path: &Path, text: &str) -> Option<FileKind> {
 /// Judges a TOML text by its top-level keys. Problems found while looking
 /// go to a throw-away collector: the real check reports them.
 fn from_keys(text: &str) -> Option<FileKind> {
+    // Too deep to read: checked as a task, whose check reports the depth.
+    if saen_model::config::toml_depth(text, saen_model::config::MAX_TOML_DEPTH).is_some() {
+        return Some(FileKind::Task);
+    }
     let source = Source::new("", text);
     let diags = Collector::new();
     let doc = parse_document(&source, &diags);

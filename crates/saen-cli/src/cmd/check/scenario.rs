@@ -6,7 +6,6 @@
 use std::path::Path;
 
 use saen_model::Robot;
-use saen_sim::scenario::Trigger;
 use saen_sim::{Scenario, ScenarioError, Sim, SimConfig};
 use saen_task::Task;
 
@@ -69,20 +68,9 @@ fn verdict(path: &Path, s: &Scenario, robot: &Robot, states: &[&str]) -> Verdict
         errors += 1;
     }
     if !states.is_empty() {
-        for (i, step) in s.operator.iter().enumerate() {
-            if let Trigger::OnEnterState { state, .. } = &step.trigger
-                && !states.contains(&state.as_str())
-            {
-                let hint = saen_model::config::did_you_mean(state, states.iter().copied())
-                    .map(|h| format!(" (did you mean `{h}`?)"))
-                    .unwrap_or_default();
-                eprintln!(
-                    "error: {}: operator step {}: `on_enter = \"{state}\"` is not a State of the task{hint}",
-                    path.display(),
-                    i + 1
-                );
-                errors += 1;
-            }
+        for u in s.unknown_states(states) {
+            eprintln!("error: {}: {u}", path.display());
+            errors += 1;
         }
     }
     if errors > 0 {

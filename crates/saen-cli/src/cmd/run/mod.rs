@@ -43,6 +43,13 @@ fn load(args: &RunArgs) -> Result<(saen_task::Task, Scenario)> {
         Some(p) => Scenario::load(p).map_err(|e| miette!("{e}"))?,
         None => Scenario::robot_only(task.robot.name()),
     };
+    let names: Vec<&str> = task.states.iter().map(|s| s.name.as_str()).collect();
+    if let Some(u) = scenario.unknown_states(&names).first() {
+        return Err(miette!(
+            "{}: {u}",
+            scenario_path.unwrap_or_default().display()
+        ));
+    }
     Ok((task, scenario))
 }
 
@@ -162,7 +169,9 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         let files = saen_record::plot_record(path, dir).map_err(|e| miette!("{e}"))?;
         println!("plots: {} files in {}", files.len(), dir.display());
     }
-    Ok(if failure.is_some() {
+    Ok(if let Some(e) = &failure {
+        // The summary (stdout) says how the run ended; the error is an error.
+        eprintln!("error: the run stopped: {e}");
         ExitCode::FAILURE
     } else {
         ExitCode::SUCCESS

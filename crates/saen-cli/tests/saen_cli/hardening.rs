@@ -1,0 +1,201 @@
+//! Issue 15: inputs that crashed, hung or silently lied now give a clear
+//! error (what, where) and a non-zero exit. Each test is one reproduction.
+
+use std::path::{Path, PathBuf};
+
+use crate::common::{Output, saen};
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// A right-hand task: `settings` at the top, State `a` with `points` and
+/// `events`, terminal State `b`.
+fn task(settings: &str, points: &str, events: &str) -> String {
+    format!(
+        "robot = \"right-hand\"\n{settings}\n[states.a]\npoints = [{points}]\nevents = [{events}]\n\n[states.b]\nterminal = true\n"
+    )
+}
+
+const HOLD: &str = "{ at = \"index.tip\", by = [0.0, 0.0, 0.0] }";
+const LATER: &str = "{ event = \"TimeUp\", after = 1.0, to = \"b\" }";
+
+fn check(dir: &Path, name: &str, text: &str) -> Output {
+    let p = write(dir, name, text);
+    saen(&["check", p.to_str().unwrap()])
+}
+
+fn fails_with(out: &Output, what: &str) {
+    assert_eq!(out.code, 1, "{}{}", out.stdout, out.stderr);
+    assert!(out.stderr.contains(what), "{}", out.stderr);
+}
+
+#[test]
+fn issue_15_a_task_file_nested_20000_deep_is_an_error_not_a_stack_overflow() {
+    let dir = tempfile::tempdir().unwrap();
+    let deep = format!(
+        "robot = \"right-hand\"\nx = {}{}\n",
+        "[".repeat(20_000),
+        "]".repeat(20_000)
+    );
+    let out = check(dir.path(), "deep.toml", &deep);
+    fails_with(&out, "deep.toml:2:");
+    fails_with(&out, "nested deeper than 64 arrays and tables");
+}
+
+#[test]
+fn issue_15_a_urdf_nested_20000_deep_is_an_error_not_a_stack_overflow() {
+    let dir = tempfile::tempdir().unwrap();
+    let deep = format!(
+        "<robot name=\"r\">{}{}</robot>",
+        "<link name=\"a\">".repeat(20_000),
+        "</link>".repeat(20_000)
+    );
+    let out = check(dir.path(), "deep.urdf", &deep);
+    fails_with(&out, "elements nested deeper than 64 levels");
+}
+
+#[cfg(unix)]
+#[test]
+fn issue_15_reading_dev_zero_stops_at_the_size_limit() {
+    fails_with(
+        &saen(&["check", "/dev/zero"]),
+        "larger than the limit of 16777216 bytes",
+    );
+    fails_with(&saen(&["run", "/dev/zero"]), "larger than the limit");
+}
+
+#[test]
+fn issue_15_a_period_of_1e_300_s_is_an_error_not_a_run_that_never_ends() {
+    let dir = tempfile::tempdir().unwrap();
+    for (p, shown) in [
+        ("1e-300", "1.000e-300"),
+        ("1e-6", "1.000e-6"),
+        ("5.0", "5.000e0"),
+    ] {
+        let out = check(
+            dir.path(),
+            "period.toml",
+            &task(&format!("period = {p}"), HOLD, LATER),
+        );
+        fails_with(
+            &out,
+            "period.toml:2:10: error: `period` must be between 0.0001 s and 0.1 s",
+        );
+        fails_with(&out, shown);
+    }
+}
+
+#[test]
+fn issue_15_negative_gains_are_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = check(
+        dir.path(),
+        "gains.toml",
+        &task("[gains]\nkp = -8\nkf = -0.01", HOLD, LATER),
+    );
+    fails_with(&out, "gains.toml:3:6: error: `gains.kp` is negative");
+    fails_with(&out, "gains.toml:4:6: error: `gains.kf` is negative");
+    let out = check(
+        dir.path(),
+        "point.toml",
+        &task(
+            "",
+            "{ at = \"index.tip\", by = [0.0, 0.0, 0.0], kp = [1, 1, -1, 1, 1, 1] }",
+            LATER,
+        ),
+    );
+    fails_with(&out, "is negative: a negative gain makes the loop diverge");
+}
+
+#[test]
+fn issue_15_absurd_velocities_and_targets_are_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let points = "{ at = \"index.tip\", velocity = [9e18, 0, 0] }, \
+        { at = \"thumb.tip\", position = [2147483648.0, 0, 0] }, \
+        { at = \"ring.tip\", angular = [1e308, 0, 0] }";
+    let out = check(dir.path(), "mag.toml", &task("", points, LATER));
+    fails_with(
+        &out,
+        "velocity (m/s) 9.000e18 is more than this robot can do",
+    );
+    fails_with(
+        &out,
+        "position target (largest coordinate, m from the base) 2.147e9",
+    );
+    fails_with(&out, "angular velocity (rad/s) 1.000e308");
+    // The run refuses it as well (it loads through the same checks).
+    let run = saen(&[
+        "run",
+        dir.path().join("mag.toml").to_str().unwrap(),
+        "--until",
+        "1",
+    ]);
+    assert_eq!(run.code, 1, "{}{}", run.stdout, run.stderr);
+}
+
+#[test]
+fn issue_15_zero_time_loops_are_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let self_loop = "{ event = \"ReachedToPosition\", at = \"index.tip\", by = [0.0, 0.0, 0.0], tolerance = 0.01, to = \"a\" }, ".to_string() + LATER;
+    let out = check(dir.path(), "self.toml", &task("", HOLD, &self_loop));
+    fails_with(
+        &out,
+        "state `a`: this event can send it back to itself in its first cycle",
+    );
+    let ring = "robot = \"right-hand\"\n[states.a]\nevents = [{ event = \"TimeUp\", after = 0.0, to = \"c\" }]\n\
+        [states.c]\nevents = [{ event = \"TimeUp\", after = 0.001, to = \"a\" }]\n";
+    let out = check(dir.path(), "ring.toml", ring);
+    fails_with(&out, "states a → c → a switch every cycle forever");
+    // A self-loop that waits a period or more is fine.
+    let waits = format!("{{ event = \"TimeUp\", after = 0.5, to = \"a\" }}, {LATER}");
+    let out = check(dir.path(), "waits.toml", &task("", HOLD, &waits));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+}
+
+/// The press example with `extra` appended to its scenario, in a temp dir.
+fn press_with(dir: &Path, extra: &str) -> PathBuf {
+    let t = std::fs::read_to_string(format!("{ROOT}/examples/tasks/press.toml")).unwrap();
+    let s = std::fs::read_to_string(format!("{ROOT}/examples/tasks/press.scenario.toml")).unwrap();
+    write(dir, "press.scenario.toml", &format!("{s}\n{extra}"));
+    write(dir, "press.toml", &t)
+}
+
+#[test]
+fn issue_15_attaching_an_object_that_is_not_present_is_an_error_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = press_with(
+        dir.path(),
+        "[[objects]]\nname = \"stick\"\nkind = \"rigid\"\nmass = 0.01\npresent = false\n\
+         parts = [{ name = \"s\", box = [0.01, 0.01, 0.1] }]\n\n\
+         [[operator]]\nat = 0.05\naction = \"attach\"\nobject = \"stick\"\nlink = \"palm\"\n",
+    );
+    let run = saen(&["run", task.to_str().unwrap(), "--until", "1", "--quiet"]);
+    assert_eq!(run.code, 1, "{}{}", run.stdout, run.stderr);
+    assert!(
+        run.stderr.contains("error: the run stopped:") && run.stderr.contains("it is not present"),
+        "{}",
+        run.stderr
+    );
+    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
+}
+
+#[test]
+fn issue_15_an_operator_step_on_an_unknown_state_is_refused_by_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = press_with(
+        dir.path(),
+        "[[operator]]\non_enter = \"pres\"\naction = \"press\"\nlocation = \"index.tip\"\nforce = 1.0\nduration = 0.1\n",
+    );
+    let run = saen(&["run", task.to_str().unwrap(), "--until", "1", "--quiet"]);
+    assert_eq!(run.code, 1, "{}{}", run.stdout, run.stderr);
+    assert!(
+        run.stderr.contains("operator step 1: `on_enter = \"pres\"` is not a State of the task (did you mean `press`?)"),
+        "{}",
+        run.stderr
+    );
+}
