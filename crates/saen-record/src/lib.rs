@@ -84,8 +84,9 @@ pub use info::{
 };
 pub use plot::{plot, plot_record};
 pub use read::{
-    BodySample, ChannelStats, ControlSample, ForceSample, JointAngle, JointSample, MetricSample,
-    ObjectsSample, PointSample, Record, RecordEnd, TouchSample, TransitionSample,
+    BodySample, ChannelStats, ControlSample, ForceSample, JointAngle, JointSample, MAX_CHUNK_BYTES,
+    MAX_RECORD_BYTES, MetricSample, ObjectsSample, PointSample, Record, RecordEnd, TouchSample,
+    TransitionSample,
 };
 pub use watch::ForceWatch;
 pub use write::{

@@ -13,9 +13,24 @@ pub fn run(args: &PlotArgs) -> Result<()> {
             args.record.display()
         );
     }
+    for s in &record.skipped {
+        eprintln!(
+            "{}: skipped a corrupt part: {s}; plotting the rest",
+            args.record.display()
+        );
+    }
     let files = saen_record::plot(&record, &args.out).map_err(|e| miette!("{e}"))?;
     for file in files {
         println!("{}", file.display());
+    }
+    // Plots drawn without the messages that did not decode would look
+    // like a run that did nothing: say so, and fail (issue 15).
+    if record.undecoded > 0 {
+        return Err(miette!(
+            "{}: {} message(s) did not decode (wrong types or empty payloads); the plots miss them",
+            args.record.display(),
+            record.undecoded
+        ));
     }
     Ok(())
 }

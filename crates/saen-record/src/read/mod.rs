@@ -6,11 +6,13 @@
 //! read: a cut file yields every complete chunk before the cut and says where it was cut.
 
 mod samples;
+mod walk;
+
+pub use walk::MAX_CHUNK_BYTES;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use mcap::read::{ChunkFlattener, Options};
 use mcap::records::Record as McapRecord;
 
 pub use samples::{
@@ -88,6 +90,9 @@ pub struct Record {
     pub undecoded: u64,
     /// How the file ends.
     pub end: RecordEnd,
+    /// Parts skipped as corrupt (a chunk whose CRC or contents do not
+    /// check), each with its byte offset; the rest of the file was read.
+    pub skipped: Vec<String>,
 }
 
 /// What is known of a channel while reading.
@@ -96,14 +101,33 @@ struct Chan {
     topic: String,
 }
 
+/// Largest record file saen reads: 4 GiB (a 40 s scissors run is ~4 MB).
+pub const MAX_RECORD_BYTES: u64 = 4 << 30;
+
 impl Record {
     /// Reads a record file; a cut file is read up to its last complete chunk.
     pub fn read(path: impl AsRef<Path>) -> Result<Self, RecordError> {
         let path = path.as_ref();
-        let bytes = std::fs::read(path).map_err(|source| RecordError::Io {
+        let io = |source| RecordError::Io {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        // Read at most MAX_RECORD_BYTES + 1: an endless file (`/dev/zero`)
+        // stops there instead of filling memory.
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut std::io::Read::take(std::fs::File::open(path).map_err(io)?, MAX_RECORD_BYTES + 1),
+            &mut bytes,
+        )
+        .map_err(io)?;
+        if bytes.len() as u64 > MAX_RECORD_BYTES {
+            return Err(RecordError::NotARecord {
+                path: path.to_path_buf(),
+                reason: format!(
+                    "larger than the limit of {MAX_RECORD_BYTES} bytes (docs/limits.md)"
+                ),
+            });
+        }
         Self::from_bytes(path, &bytes)
     }
 
@@ -116,27 +140,12 @@ impl Record {
         if bytes.len() < mcap::MAGIC.len() || !bytes.starts_with(mcap::MAGIC) {
             return Err(not_a_record("no MCAP magic at the start"));
         }
-        let reader = ChunkFlattener::new_with_options(bytes, Options::IgnoreEndMagic.into())
-            .map_err(|source| RecordError::Mcap {
-                path: path.to_path_buf(),
-                source,
-            })?;
+        let walked = walk::walk(bytes);
         let mut r = Reading::default();
-        let mut data_end = false;
-        let mut cut_reason = None;
-        for item in reader {
-            match item {
-                Ok(McapRecord::DataEnd(_)) => {
-                    data_end = true;
-                    break;
-                }
-                Ok(record) => r.take(record),
-                Err(e) => {
-                    cut_reason = Some(e.to_string());
-                    break;
-                }
-            }
+        for record in walked.records {
+            r.take(record);
         }
+        let (data_end, cut_reason) = (walked.data_end, walked.stopped);
         let header = r
             .header
             .take()
@@ -166,6 +175,7 @@ impl Record {
             channels: r.channels,
             undecoded: r.undecoded,
             end,
+            skipped: walked.skipped,
         })
     }
 

@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod finalize;
+mod fuzz;
 mod info;
 mod plot;
 mod read;

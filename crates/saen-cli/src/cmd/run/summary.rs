@@ -62,7 +62,13 @@ pub fn text(
         );
     }
     for (n, v) in &metrics.last {
-        let _ = writeln!(out, "{n}: {v:.4}");
+        // NaN: a body the metric needs is not in the world (not placed
+        // yet); the record has `null` there.
+        if v.is_nan() {
+            let _ = writeln!(out, "{n}: no value (its bodies are not present)");
+        } else {
+            let _ = writeln!(out, "{n}: {v:.4}");
+        }
     }
     let how = match (end, failure) {
         (_, Some(e)) => format!("stopped by an error: {e}"),
