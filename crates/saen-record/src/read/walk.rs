@@ -5,7 +5,7 @@
 //! chunk whose CRC or contents do not check is skipped whole and reported;
 //! the chunks after it are still read.
 
-use mcap::read::{ChunkReader, parse_record};
+use mcap::read::parse_record;
 use mcap::records::{Record as McapRecord, op};
 
 /// Largest chunk saen reads, uncompressed (the writer closes chunks far
@@ -59,7 +59,7 @@ pub(crate) fn walk(bytes: &[u8]) -> Walk<'_> {
                 break;
             }
             op::CHUNK => match chunk(body) {
-                Ok(mut records) => w.records.append(&mut records),
+                Ok(records) => w.records.extend(records),
                 Err(why) => w
                     .skipped
                     .push(format!("chunk at byte {}: {why}", start - 9)),
@@ -74,8 +74,11 @@ pub(crate) fn walk(bytes: &[u8]) -> Walk<'_> {
 }
 
 /// A chunk's records, or why it cannot be trusted. Nothing from a chunk is
-/// kept unless all of it reads and its CRC matches.
-fn chunk(body: &[u8]) -> Result<Vec<McapRecord<'_>>, String> {
+/// kept unless all of it reads and its CRC matches. The chunk is
+/// decompressed here, into at most its (checked) uncompressed size, and its
+/// records are walked with the same length checks as the file's: the mcap
+/// crate's chunk reader reserves whatever an inner length field says.
+fn chunk(body: &[u8]) -> Result<Vec<McapRecord<'static>>, String> {
     let McapRecord::Chunk { header, data } =
         parse_record(op::CHUNK, body).map_err(|e| e.to_string())?
     else {
@@ -87,16 +90,39 @@ fn chunk(body: &[u8]) -> Result<Vec<McapRecord<'_>>, String> {
             header.uncompressed_size
         ));
     }
-    if header.compression.is_empty() && header.uncompressed_size != data.len() as u64 {
-        return Err("uncompressed size does not match its data".into());
-    }
-    let data: &[u8] = match data {
-        std::borrow::Cow::Borrowed(d) => d,
-        std::borrow::Cow::Owned(_) => return Err("unexpected owned chunk data".into()),
+    let size = header.uncompressed_size as usize;
+    let plain: Vec<u8> = match header.compression.as_str() {
+        "" => data.to_vec(),
+        "zstd" => zstd::bulk::decompress(&data, size).map_err(|e| format!("zstd: {e}"))?,
+        other => return Err(format!("compression `{other}` is not supported")),
     };
+    if plain.len() != size {
+        return Err(format!(
+            "{} bytes uncompressed, the header says {size}",
+            plain.len()
+        ));
+    }
+    if header.uncompressed_crc != 0 && crc32fast::hash(&plain) != header.uncompressed_crc {
+        return Err("CRC mismatch".into());
+    }
     let mut out = Vec::new();
-    for r in ChunkReader::new(header, data).map_err(|e| e.to_string())? {
-        out.push(r.map_err(|e| e.to_string())?);
+    let mut at = 0;
+    while at < plain.len() {
+        let (Some(&opcode), Some(len)) = (plain.get(at), u64_at(&plain, at + 1)) else {
+            return Err(format!(
+                "a record header at byte {at} of the chunk is cut short"
+            ));
+        };
+        let start = at + 9;
+        if len > (plain.len() - start.min(plain.len())) as u64 {
+            return Err(format!(
+                "a record at byte {at} of the chunk claims {len} bytes"
+            ));
+        }
+        let end = start + len as usize;
+        let r = parse_record(opcode, &plain[start..end]).map_err(|e| e.to_string())?;
+        out.push(r.into_owned());
+        at = end;
     }
     Ok(out)
 }

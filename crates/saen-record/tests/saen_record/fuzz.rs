@@ -46,7 +46,11 @@ const HUGE: [u64; 5] = [u64::MAX, 1 << 63, 1 << 40, 0xffff_ffff, 0];
 
 /// One mutation; returns what it did and whether it flipped a byte of a
 /// chunk's compressed data (which the CRC or the decompressor must catch).
-fn mutate(base: &[u8], recs: &[(usize, u8, usize)], rng: &mut Rng) -> (Vec<u8>, &'static str, bool) {
+fn mutate(
+    base: &[u8],
+    recs: &[(usize, u8, usize)],
+    rng: &mut Rng,
+) -> (Vec<u8>, &'static str, bool) {
     let mut b = base.to_vec();
     let (at, op, len) = recs[rng.below(recs.len())];
     match rng.below(5) {
