@@ -199,3 +199,56 @@ fn issue_15_an_operator_step_on_an_unknown_state_is_refused_by_run() {
         run.stderr
     );
 }
+
+#[test]
+fn issue_15_a_press_above_the_sensor_limit_is_an_error_not_a_0_n_reading() {
+    // 1e6 N makes 7.2e9 Pa on a taxel: the readout would drop it and read 0 N.
+    let press = |n: &str| {
+        saen(&[
+            "touch",
+            "left-hand-arm",
+            "--press",
+            &format!("index.distal.front={n}"),
+        ])
+    };
+    fails_with(
+        &press("1e6"),
+        "the press makes 7.161e9 Pa on a taxel, above the sensor's limit of 1e9 Pa",
+    );
+    let ok = press("1e5");
+    assert_eq!(ok.code, 0, "{}", ok.stderr);
+    assert!(ok.stdout.contains("100000.000 N"), "{}", ok.stdout);
+}
+
+#[test]
+fn issue_15_plot_of_a_record_with_a_corrupt_chunk_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("run.mcap");
+    let task = format!("{ROOT}/examples/tasks/press.toml");
+    let run = saen(&["run", &task, "--quiet", "--record", rec.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    // Flip a byte in the middle of the first chunk's compressed records.
+    let mut bytes = std::fs::read(&rec).unwrap();
+    let mut at = 8;
+    loop {
+        let len = u64::from_le_bytes(bytes[at + 1..at + 9].try_into().unwrap()) as usize;
+        if bytes[at] == 0x06 {
+            bytes[at + 9 + 44 + (len - 44) / 2] ^= 0x10;
+            break;
+        }
+        at += 9 + len;
+    }
+    std::fs::write(&rec, &bytes).unwrap();
+    let out = saen(&[
+        "plot",
+        rec.to_str().unwrap(),
+        "--out",
+        dir.path().join("p").to_str().unwrap(),
+    ]);
+    assert!(
+        out.stderr.contains("skipped a corrupt part: chunk at byte"),
+        "{}{}",
+        out.stdout,
+        out.stderr
+    );
+}
