@@ -61,7 +61,7 @@ fn pressed_frame(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Resul
     // Readouts treat a taxel above MAX_PRESSURE as broken: a press that
     // strong would read as 0 N, so it is refused (issue 15).
     let peak = frame.pressure.iter().fold(0.0f64, |m, p| m.max(p.abs()));
-    if !(peak <= saen_touch::MAX_PRESSURE) {
+    if peak > saen_touch::MAX_PRESSURE {
         return Err(miette!(
             "--press: the press makes {peak:.3e} Pa on a taxel, above the sensor's limit of {:.0e} Pa (readouts would take that taxel for broken and read 0 N; docs/limits.md)",
             saen_touch::MAX_PRESSURE
