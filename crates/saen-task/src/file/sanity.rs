@@ -136,7 +136,13 @@ fn unconditional(k: &EventKindIr) -> bool {
 /// cycle forever.
 pub(crate) fn check_zero_time_loops(task: &Task, states: &[StateIr], diags: &Collector) {
     let dt = task.settings.period;
-    let index = |name: &str| states.iter().position(|s| s.name == name);
+    // A map, not a search per event: `saen check` stays linear in States.
+    let by_name: std::collections::HashMap<&str, usize> = states
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.name.as_str(), i))
+        .collect();
+    let index = |name: &str| by_name.get(name).copied();
     // Edges that fire in the first cycle and need nothing but time.
     let mut next: Vec<Option<usize>> = vec![None; states.len()];
     for (i, ir) in states.iter().enumerate() {
