@@ -86,8 +86,8 @@ pub use info::{
 pub use plot::{plot, plot_record};
 pub use read::{
     BodySample, ChannelStats, ContactPointSample, ContactsSample, ControlSample, ForceSample,
-    JointAngle, JointSample, MetricSample, ObjectsSample, OperatorSample, PointSample, Record,
-    RecordEnd, TouchSample, TransitionSample,
+    JointAngle, JointSample, MAX_CHUNK_BYTES, MAX_RECORD_BYTES, MetricSample, ObjectsSample,
+    OperatorSample, PointSample, Record, RecordEnd, TouchSample, TransitionSample,
 };
 pub use watch::ForceWatch;
 pub use write::{

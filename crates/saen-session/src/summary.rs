@@ -66,7 +66,13 @@ pub fn text(
         );
     }
     for (n, v) in extra {
-        let _ = writeln!(out, "{n}: {v:.4}");
+        // NaN: a body the metric needs is not in the world (not placed
+        // yet); the record has `null` there.
+        if v.is_nan() {
+            let _ = writeln!(out, "{n}: no value (its bodies are not present)");
+        } else {
+            let _ = writeln!(out, "{n}: {v:.4}");
+        }
     }
     out.push_str(notes);
     let how = match (end, failure) {

@@ -20,7 +20,7 @@ use crate::parse;
 fn settings(args: &TouchArgs) -> Result<TouchConfig> {
     match &args.config {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
+            let text = saen_model::config::read_text(path)
                 .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
             TouchConfig::from_toml(&Source::new(path.display().to_string(), text))
                 .map_err(|e| miette!("{e}"))
@@ -58,12 +58,21 @@ fn pressed_frame(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Resul
         .latest(until)
         .map(|s| s.frame.clone())
         .ok_or_else(|| miette!("the simulated sensor delivered no scan"))?;
+    // Readouts treat a taxel above MAX_PRESSURE as broken: a press that
+    // strong would read as 0 N, so it is refused (issue 15).
+    let peak = frame.pressure.iter().fold(0.0f64, |m, p| m.max(p.abs()));
+    if peak > saen_touch::MAX_PRESSURE {
+        return Err(miette!(
+            "--press: the press makes {peak:.3e} Pa on a taxel, above the sensor's limit of {:.0e} Pa (readouts would take that taxel for broken and read 0 N; docs/limits.md)",
+            saen_touch::MAX_PRESSURE
+        ));
+    }
     Ok(frame)
 }
 
 fn frame_of(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Result<Option<TouchFrame>> {
     if let Some(path) = &args.frame {
-        let text = std::fs::read_to_string(path)
+        let text = saen_model::config::read_text(path)
             .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
         let (frame, _) = frame_from_json(
             &text,

@@ -5,6 +5,8 @@ mod check;
 mod chopsticks;
 mod common;
 mod hardware;
+mod docs;
+mod hardening;
 mod jacobian;
 mod model;
 mod plot;

@@ -4,6 +4,7 @@
 
 mod contacts;
 mod finalize;
+mod fuzz;
 mod info;
 mod plot;
 mod read;

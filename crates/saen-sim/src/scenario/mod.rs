@@ -12,6 +12,7 @@ mod objects;
 mod operator;
 mod outcomes;
 mod sweep;
+mod validate;
 
 pub use file::SCENARIO_KEYS;
 pub use metrics::{BodyPointSpec, MetricKind, MetricSpec};
@@ -21,6 +22,7 @@ pub use objects::{
 pub use operator::{Action, OperatorStep, Seat, Trigger};
 pub use outcomes::{OutcomeSpec, Statistic};
 pub use sweep::{Interval, PlacementRange, Sample, SweepSpec, Variant, uniform};
+pub use validate::UnknownState;
 
 use nalgebra::IsometryMatrix3;
 

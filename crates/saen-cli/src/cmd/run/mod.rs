@@ -42,10 +42,18 @@ fn load_task_file(args: &RunArgs) -> Result<saen_task::Task> {
 
 fn load_scenario(args: &RunArgs, task: &saen_task::Task) -> Result<Scenario> {
     let scenario_path = args.scenario.clone().or_else(|| task.scenario.clone());
-    match &scenario_path {
-        Some(p) => Scenario::load(p).map_err(|e| miette!("{e}")),
-        None => Ok(Scenario::robot_only(task.robot.name())),
+    let scenario = match &scenario_path {
+        Some(p) => Scenario::load(p).map_err(|e| miette!("{e}"))?,
+        None => Scenario::robot_only(task.robot.name()),
+    };
+    let names: Vec<&str> = task.states.iter().map(|s| s.name.as_str()).collect();
+    if let Some(u) = scenario.unknown_states(&names).first() {
+        return Err(miette!(
+            "{}: {u}",
+            scenario_path.unwrap_or_default().display()
+        ));
     }
+    Ok(scenario)
 }
 
 /// Where the record goes: `--record`, else `<plots>/run.mcap` with `--plots`.
@@ -144,7 +152,9 @@ fn finish(
         let files = saen_record::plot_record(path, dir).map_err(|e| miette!("{e}"))?;
         println!("plots: {} files in {}", files.len(), dir.display());
     }
-    Ok(if end.failed() {
+    Ok(if let Some(e) = &end.failure {
+        // The summary (stdout) says how the run ended; the error is an error.
+        eprintln!("error: the run stopped: {e}");
         ExitCode::FAILURE
     } else {
         ExitCode::SUCCESS
