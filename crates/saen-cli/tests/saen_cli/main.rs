@@ -4,9 +4,9 @@
 mod check;
 mod chopsticks;
 mod common;
-mod hardware;
 mod docs;
 mod hardening;
+mod hardware;
 mod jacobian;
 mod model;
 mod plot;

@@ -12,5 +12,5 @@ mod plant;
 mod press;
 mod scenario;
 mod support;
-mod touch;
 mod sweep;
+mod touch;

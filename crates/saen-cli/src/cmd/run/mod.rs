@@ -126,7 +126,11 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             "simulated"
         )
     );
-    if let Some(outcomes) = sim_observer.outcomes.as_ref().filter(|o| !o.items.is_empty()) {
+    if let Some(outcomes) = sim_observer
+        .outcomes
+        .as_ref()
+        .filter(|o| !o.items.is_empty())
+    {
         print!("{outcomes}");
     }
     let summary = sim_observer.recording.as_ref().and_then(Recording::summary);
