@@ -82,8 +82,8 @@ def scissors_task() -> saen.Task:
         b.velocity(state, "wrist", STILL, angular=STILL)
         for tip in ("ring.tip", "little.tip"):
             b.velocity(state, tip, STILL)
-    b.on(close, saen.ReachedToForce("thumb.distal.front", 12.0), open_)
-    b.on(close, saen.ReachedToForce("index.distal.front", 12.0), open_)
+    b.on(close, saen.ReachedToForce("thumb.distal.front", 3.0), open_)
+    b.on(close, saen.ReachedToForce("index.distal.front", 3.0), open_)
     b.on(close, saen.TimeUp(4.0), open_)  # not in the seed: never hang
     back = saen.All([
         saen.ReachedToPosition("thumb.distal.front", by=(-0.0005, 0.0046, 0.0153), tolerance=0.006),

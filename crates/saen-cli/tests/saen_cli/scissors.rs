@@ -129,3 +129,63 @@ fn pivot_range(rec: &saen_record::Record, t0: f64, t1: f64) -> (f64, f64) {
     let min = angles.iter().copied().fold(f64::MAX, f64::min);
     (min, max)
 }
+
+/// Issue 10, 40 simulated seconds held by contact alone: what the scissors
+/// do today, below the issue's ask (≥ 5 strokes, each ≤ 5° → ≥ 25°; see
+/// docs/experiments.md). Asserted: ≥ 3 strokes closing the pivot to ≤ 5° and
+/// opening it again to ≥ 15°, ≥ 5 cm of paper cut, and every scissors body
+/// within 8 cm, in the palm frame, of where it was when the operator let go.
+#[test]
+fn issue_10_scissors_40_s_by_contact() {
+    use std::sync::Arc;
+    let (_, rec) = run_recorded(TASK, "40", "scissors-full.mcap");
+    let angles: Vec<f64> = rec
+        .objects
+        .iter()
+        .filter_map(|o| o.joints.iter().find(|j| j.name == "scissors/pivot"))
+        .map(|j| j.angle.to_degrees())
+        .collect();
+    let (mut strokes, mut closed) = (0, false);
+    for a in angles {
+        if a <= 5.0 {
+            closed = true;
+        } else if closed && a >= 15.0 {
+            strokes += 1;
+            closed = false;
+        }
+    }
+    assert!(strokes >= 3, "{strokes} strokes");
+    let cut = rec
+        .metrics
+        .iter()
+        .filter(|m| m.name == "cut_length_m")
+        .map(|m| m.value)
+        .fold(0.0, f64::max);
+    assert!(cut >= 0.05, "cut {cut} m");
+    // Palm-frame positions of the scissors' bodies, from the recorded joints.
+    let robot = saen_model::Robot::load("left-hand-arm").unwrap();
+    let palm = robot.model.link_id("palm").unwrap();
+    let mut kin = saen_model::Kinematics::new(Arc::clone(&robot.model));
+    let mut in_palm = |t: f64, p: [f64; 3]| {
+        let q = rec.joints.iter().rev().find(|j| j.t <= t + 1e-9)?;
+        kin.update(&q.position).ok()?;
+        Some(kin.link_pose(palm).inverse() * nalgebra::Point3::from(p))
+    };
+    let let_go = rec.operator[0].t + 0.6;
+    let mut start: Vec<(String, nalgebra::Point3<f64>)> = Vec::new();
+    let mut farthest = 0.0_f64;
+    for o in rec.objects.iter().filter(|o| o.t >= let_go) {
+        for b in o.bodies.iter().filter(|b| b.name.starts_with("scissors/")) {
+            let Some(p) = in_palm(o.t, b.position) else {
+                continue;
+            };
+            match start.iter().find(|(n, _)| *n == b.name) {
+                Some((_, p0)) => farthest = farthest.max((p - p0).norm()),
+                None => start.push((b.name.clone(), p)),
+            }
+        }
+    }
+    assert!(!start.is_empty());
+    eprintln!("scissors by contact: {strokes} strokes, cut {cut:.4} m, farthest {farthest:.4} m");
+    assert!(farthest < 0.08, "a scissors body went {farthest:.3} m");
+}
