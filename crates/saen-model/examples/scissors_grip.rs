@@ -8,15 +8,15 @@
 //! `cargo run --release -p saen-model --example scissors_grip -- -1.5708 0.07 1.2 0.0`
 //! (arm_t, d_up in m, MCP, PIP).
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DMatrix, DVector};
 use saen_model::{Kinematics, Robot};
 use std::sync::Arc;
 
-fn main() {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<f64> = std::env::args()
         .skip(1)
-        .map(|a| a.parse().unwrap())
-        .collect();
+        .map(|a| a.parse::<f64>().map_err(|e| format!("`{a}`: {e}")))
+        .collect::<Result<_, _>>()?;
     let robot = Robot::load("left-hand-arm").unwrap();
     let m = Arc::clone(&robot.model);
     let names: Vec<String> = m.dof_names().map(str::to_string).collect();
@@ -43,15 +43,14 @@ fn main() {
     let mut kin = Kinematics::new(Arc::clone(&m));
     kin.update(&q).unwrap();
     let loc = |n: &str| robot.location(n).unwrap().clone();
+    // THUMB_SEG / INDEX_SEG choose the segments for a design study.
+    let thumb_seg = std::env::var("THUMB_SEG").unwrap_or("distal".into());
+    let index_seg = std::env::var("INDEX_SEG").unwrap_or("middle".into());
     let (tpad, iside, iu, mside) = (
-        loc(&format!(
-            "thumb.{}.front",
-            std::env::var("THUMB_SEG").unwrap_or("distal".into())
-        )),
-        loc(&format!(
-            "index.{}.radial",
-            std::env::var("INDEX_SEG").unwrap_or("middle".into())
-        )),
+        robot.location(&format!("thumb.{thumb_seg}.front"))?.clone(),
+        robot
+            .location(&format!("index.{index_seg}.radial"))?
+            .clone(),
         loc("index.middle.ulnar"),
         loc("middle.middle.radial"),
     );
@@ -197,5 +196,5 @@ fn main() {
         }
     }
     println!("}}");
-    let _ = Vector3::<f64>::x();
+    Ok(())
 }
