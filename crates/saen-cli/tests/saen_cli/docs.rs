@@ -4,7 +4,7 @@
 //! Every ```toml block must follow a marker line (an HTML comment, not shown
 //! when the Markdown is rendered) saying what it is:
 //!
-//! `<!-- saen-example kind=<task|scenario|touch-settings|hand> [file=<path>] [ends=<State>] [until=<s>] [into=<path>] [why="…"] -->`
+//! `<!-- saen-example kind=<task|scenario|touch-settings|hand|hardware> [file=<path>] [ends=<State>] [until=<s>] [into=<path>] [why="…"] -->`
 //!
 //! * `file=`: the block is that file, byte for byte (repository-relative);
 //!   it is checked and run from there, so its relative paths resolve.
@@ -13,6 +13,9 @@
 //!   with `why="…"`, and that sentence must appear in the document's text.
 //! * `kind=hand into=<hand.toml>`: the block is a fragment; it replaces the
 //!   same key's array in that hand description, which must then check.
+//! * `kind=hardware into=<hardware.toml>`: the block is a hardware file whose
+//!   `[[servo]]` list is an excerpt; its settings with that file's servos
+//!   must load (`saen_dynamixel::HardwareConfig::load`).
 //! * `kind=output of=<task file>` on a ```text block: the transitions the
 //!   run prints (States and events exactly, times within 0.05 s).
 //! * `kind=shell` on a ```sh block: every line runs and exits 0, in a
@@ -204,6 +207,21 @@ fn check_hand_fragment(b: &Block, m: &HashMap<String, String>, dir: &Path, where
     assert_eq!(out.code, 0, "{where_}: {}{}", out.stdout, out.stderr);
 }
 
+fn check_hardware_fragment(b: &Block, m: &HashMap<String, String>, dir: &Path, where_: &str) {
+    let into = rel(m.get("into").expect("kind=hardware needs into="));
+    let base = std::fs::read_to_string(&into).unwrap();
+    let settings = b.text.split("\n[[servo]]").next().unwrap_or_default();
+    let servos = base.find("\n[[servo]]").map_or("", |i| &base[i..]);
+    let p = temp_file(
+        dir,
+        &format!("hardware-{}.toml", b.line),
+        &format!("{settings}{servos}"),
+    );
+    if let Err(e) = saen_dynamixel::HardwareConfig::load(&p) {
+        panic!("{where_}: {e}");
+    }
+}
+
 fn check_file_kind(b: &Block, m: &HashMap<String, String>, dir: &Path, where_: &str) {
     let name = match m["kind"].as_str() {
         "scenario" => format!("block-{}.scenario.toml", b.line),
@@ -245,6 +263,7 @@ fn issue_16_every_toml_example_in_the_docs_checks_and_runs_as_the_text_says() {
             "task" => check_task(&b, m, dir.path(), &where_),
             "output" => check_output(&b, m, &where_),
             "hand" => check_hand_fragment(&b, m, dir.path(), &where_),
+            "hardware" => check_hardware_fragment(&b, m, dir.path(), &where_),
             "scenario" | "touch-settings" => check_file_kind(&b, m, dir.path(), &where_),
             "shell" => continue, // the tour test below
             other => panic!("{where_}: unknown kind `{other}`"),
