@@ -1,5 +1,6 @@
 //! Every command and flag of `saen`, in one place.
 
+use std::net::SocketAddr;
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -34,6 +35,24 @@ pub enum Command {
     Touch(TouchArgs),
     /// Plot a run record (.mcap): State timeline, forces, E, joints, hand postures (PNG + SVG).
     Plot(PlotArgs),
+    /// Stream a run record (.mcap) to Foxglove live, at its recorded pace.
+    Replay(ReplayArgs),
+}
+
+/// `saen replay`.
+#[derive(Debug, Args)]
+pub struct ReplayArgs {
+    /// The run record (MCAP) written by `saen run --record`.
+    pub record: PathBuf,
+    /// Serve on this address (Foxglove WebSocket; port 0 picks a free port).
+    #[arg(long, value_name = "ADDR", default_value = "127.0.0.1:8765")]
+    pub live: SocketAddr,
+    /// Simulated seconds per wall second (2: twice as fast).
+    #[arg(long, default_value_t = 1.0)]
+    pub speed: f64,
+    /// Wait this long (s) for a client to subscribe before starting; 0 starts at once.
+    #[arg(long, default_value_t = 600.0)]
+    pub wait: f64,
 }
 
 /// `saen plot`.
@@ -98,6 +117,10 @@ pub struct RunArgs {
     /// Pace the run to wall-clock time (default: as fast as possible).
     #[arg(long)]
     pub realtime: bool,
+    /// Serve the run live to Foxglove (WebSocket) on ADDR; without ADDR on 127.0.0.1:8765
+    /// (loopback only). Port 0 picks a free port (printed on stderr).
+    #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = "127.0.0.1:8765")]
+    pub live: Option<SocketAddr>,
     /// No progress line.
     #[arg(long, short)]
     pub quiet: bool,

@@ -37,7 +37,8 @@
 //! every collision shape as cube/sphere/cylinder primitives posed in the `world` frame, z up; a
 //! capsule is a cylinder and two spheres), both decimated ([`RecordConfig`]). saen's own
 //! channels are `/joint_states`, `/saen/transitions`, `/saen/control`, `/saen/touch`,
-//! `/saen/objects` and `/saen/metrics` ([`schema`] lists topics, fields and units). The URDF is
+//! `/saen/objects`, `/saen/metrics` and `/saen/skin` (each touch scan's pressed taxels)
+//! ([`schema`] lists topics, fields and units). The URDF is
 //! stored as metadata `saen.robot` and attachment `robot.urdf`; the run's States, DOF names,
 //! force thresholds and scenario shapes as metadata `saen.run` ([`RunHeader`]).
 //!
@@ -59,6 +60,11 @@
 //! [`RunRecorder::finish`] writes the summary and footer; dropping an unfinished recorder does
 //! the same (`saen.end` metadata says which). Memory is bounded by one chunk and one message
 //! buffer; the only growth is the summary's chunk index.
+//!
+//! **Taps**: a [`MessageTap`] sees every message as it is written, and
+//! [`RunRecorder::stream`] writes to a tap alone; the live viewer stream (crate `saen-live`)
+//! is such a tap, so it serves exactly what the file holds without this crate knowing about
+//! networks.
 //!
 //! ## What it is not
 //!
@@ -89,6 +95,6 @@ pub use read::{
 };
 pub use watch::ForceWatch;
 pub use write::{
-    BodyPose, Cycle, ObjectJoint, PointKind, PointShare, RecordConfig, RecordSummary, RunRecorder,
-    TransitionEvent, WORLD_FRAME,
+    BodyPose, Cycle, MessageTap, ObjectJoint, PointKind, PointShare, RecordConfig, RecordSummary,
+    RunRecorder, TransitionEvent, WORLD_FRAME,
 };

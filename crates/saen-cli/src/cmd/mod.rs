@@ -6,6 +6,7 @@ mod graph;
 mod jacobian;
 mod model;
 mod plot;
+mod replay;
 mod run;
 mod solve;
 mod touch;
@@ -28,5 +29,6 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Touch(a) => touch::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Solve(a) => solve::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Plot(a) => plot::run(&a).map(|()| ExitCode::SUCCESS),
+        Command::Replay(a) => replay::run(&a),
     }
 }

@@ -5,6 +5,7 @@ mod check;
 mod chopsticks;
 mod common;
 mod jacobian;
+mod live;
 mod model;
 mod plot;
 mod run;

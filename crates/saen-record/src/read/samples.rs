@@ -24,19 +24,70 @@ fn nan_array<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N]
 }
 
 /// `/joint_states`: one sample, DOF order ([`RunHeader::dof_names`](crate::RunHeader::dof_names)).
+/// Reads `foxglove.JointStates` (`joints: [{name, position, velocity}]`) and the
+/// `saen.JointState` of older records (parallel `name`, `position`, `velocity` arrays).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(from = "JointStatesForm")]
 pub struct JointSample {
     /// Simulated time (s).
     pub t: f64,
     /// DOF names as written in the message.
-    #[serde(rename = "name")]
     pub names: Vec<String>,
     /// Positions (rad or m).
-    #[serde(deserialize_with = "nans_if_null")]
     pub position: Vec<f64>,
     /// Velocities (rad/s or m/s).
-    #[serde(deserialize_with = "nans_if_null")]
     pub velocity: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct OneJoint {
+    name: String,
+    #[serde(deserialize_with = "nan_if_null")]
+    position: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    velocity: f64,
+}
+
+/// The two recorded forms of `/joint_states`.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum JointStatesForm {
+    Foxglove {
+        t: f64,
+        joints: Vec<OneJoint>,
+    },
+    Saen {
+        t: f64,
+        name: Vec<String>,
+        #[serde(deserialize_with = "nans_if_null")]
+        position: Vec<f64>,
+        #[serde(deserialize_with = "nans_if_null")]
+        velocity: Vec<f64>,
+    },
+}
+
+impl From<JointStatesForm> for JointSample {
+    fn from(form: JointStatesForm) -> Self {
+        match form {
+            JointStatesForm::Foxglove { t, joints } => Self {
+                t,
+                names: joints.iter().map(|j| j.name.clone()).collect(),
+                position: joints.iter().map(|j| j.position).collect(),
+                velocity: joints.iter().map(|j| j.velocity).collect(),
+            },
+            JointStatesForm::Saen {
+                t,
+                name,
+                position,
+                velocity,
+            } => Self {
+                t,
+                names: name,
+                position,
+                velocity,
+            },
+        }
+    }
 }
 
 /// One control point in a [`ControlSample`].
@@ -150,4 +201,26 @@ pub struct MetricSample {
     /// Value.
     #[serde(deserialize_with = "nan_if_null")]
     pub value: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::JointSample;
+
+    #[test]
+    fn joint_states_read_in_the_foxglove_and_the_older_saen_form() {
+        let foxglove = r#"{"timestamp":{"sec":0,"nsec":5},"t":0.5,
+            "joints":[{"name":"a","position":0.1,"velocity":null},{"name":"b","position":0.2,"velocity":1.0}]}"#;
+        let saen = r#"{"timestamp":{"sec":0,"nsec":5},"t":0.5,"name":["a","b"],
+            "position":[0.1,0.2],"velocity":[null,1.0]}"#;
+        let a: JointSample = serde_json::from_str(foxglove).unwrap();
+        let b: JointSample = serde_json::from_str(saen).unwrap();
+        for s in [&a, &b] {
+            assert_eq!(s.t, 0.5);
+            assert_eq!(s.names, ["a", "b"]);
+            assert_eq!(s.position, [0.1, 0.2]);
+            assert!(s.velocity[0].is_nan() && s.velocity[1] == 1.0);
+        }
+    }
 }

@@ -1,5 +1,5 @@
 //! JSON Schemas of the Foxglove messages saen writes, after Foxglove's documented definitions
-//! (`FrameTransforms`, `SceneUpdate` and their parts). Times are `{sec, nsec}`; quaternions
+//! (`FrameTransforms`, `SceneUpdate`, `JointStates` and their parts). Times are `{sec, nsec}`; quaternions
 //! `{x, y, z, w}`; colours RGBA in 0–1.
 
 use serde_json::{Value, json};
@@ -204,5 +204,32 @@ pub(super) fn scene_update() -> Value {
             "entities": { "type": "array", "items": scene_entity() }
         },
         "required": ["deletions", "entities"]
+    })
+}
+
+/// `foxglove.JointStates` (with saen's extra `t`, simulated seconds, which viewers ignore).
+pub(super) fn joint_states() -> Value {
+    let nullable = |d: &str| num(&format!("{d} (null if it was not finite)"));
+    let joint = json!({
+        "title": "foxglove.JointState",
+        "type": "object",
+        "description": "one DOF (actuated joint)",
+        "properties": {
+            "name": { "type": "string", "description": "joint name" },
+            "position": nullable("rad for revolute joints, m for prismatic"),
+            "velocity": nullable("rad/s or m/s")
+        },
+        "required": ["name", "position", "velocity"]
+    });
+    json!({
+        "title": "foxglove.JointStates",
+        "type": "object",
+        "description": "the state of the robot's DOFs at a time, DOF order",
+        "properties": {
+            "timestamp": time("simulated time"),
+            "t": num("simulated time (s)"),
+            "joints": { "type": "array", "items": joint }
+        },
+        "required": ["timestamp", "joints"]
     })
 }

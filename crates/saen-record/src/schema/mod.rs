@@ -21,7 +21,7 @@ pub const TF: &str = "/tf";
 /// Topic of the 3-D scene (`foxglove.SceneUpdate`): every link's and body's collision shapes
 /// as primitives posed in the `world` frame.
 pub const SCENE: &str = "/scene";
-/// Topic of the joint states (`saen.JointState`): DOF names, positions, velocities.
+/// Topic of the joint states (`foxglove.JointStates`): per DOF its name, position, velocity.
 pub const JOINT_STATES: &str = "/joint_states";
 /// Topic of State transitions (`saen.Transition`).
 pub const TRANSITIONS: &str = "/saen/transitions";
@@ -33,6 +33,8 @@ pub const TOUCH: &str = "/saen/touch";
 pub const OBJECTS: &str = "/saen/objects";
 /// Topic of scenario metrics (`saen.Metric`).
 pub const METRICS: &str = "/saen/metrics";
+/// Topic of the touch skin's scans (`saen.Skin`): the pressed taxels of each scan.
+pub const SKIN: &str = "/saen/skin";
 
 /// Metadata record holding the [`RunHeader`](crate::RunHeader) (key `header`, JSON).
 pub const META_RUN: &str = "saen.run";
@@ -69,8 +71,8 @@ pub fn channels() -> Vec<ChannelSpec> {
         },
         ChannelSpec {
             topic: JOINT_STATES,
-            schema_name: "saen.JointState",
-            schema: saen::joint_state(),
+            schema_name: "foxglove.JointStates",
+            schema: foxglove::joint_states(),
         },
         ChannelSpec {
             topic: TRANSITIONS,
@@ -96,6 +98,11 @@ pub fn channels() -> Vec<ChannelSpec> {
             topic: METRICS,
             schema_name: "saen.Metric",
             schema: saen::metric(),
+        },
+        ChannelSpec {
+            topic: SKIN,
+            schema_name: "saen.Skin",
+            schema: saen::skin(),
         },
     ]
 }

@@ -28,27 +28,6 @@ fn object(title: &str, description: &str, properties: Value, required: &[&str]) 
     })
 }
 
-/// `saen.JointState` on `/joint_states`.
-pub(super) fn joint_state() -> Value {
-    object(
-        "saen.JointState",
-        "positions and velocities of the robot's DOFs (actuated joints), DOF order",
-        json!({
-            "timestamp": {
-                "type": "object",
-                "description": "simulated time as {sec, nsec}",
-                "properties": { "sec": { "type": "integer" }, "nsec": { "type": "integer" } },
-                "required": ["sec", "nsec"]
-            },
-            "t": t(),
-            "name": { "type": "array", "items": { "type": "string" }, "description": "DOF names" },
-            "position": { "type": "array", "items": num("rad or m"), "description": "DOF positions" },
-            "velocity": { "type": "array", "items": num("rad/s or m/s"), "description": "DOF velocities" }
-        }),
-        &["timestamp", "t", "name", "position", "velocity"],
-    )
-}
-
 /// `saen.Transition` on `/saen/transitions`.
 pub(super) fn transition() -> Value {
     object(
@@ -157,5 +136,22 @@ pub(super) fn metric() -> Value {
         "a scenario metric (cut_length_m, tip_gap_m, sponge_picked, ...)",
         json!({ "t": t(), "name": string("metric name, unit in the suffix"), "value": num("value") }),
         &["t", "name", "value"],
+    )
+}
+
+/// `saen.Skin` on `/saen/skin`: one touch scan, sparse (taxels with zero pressure left out).
+pub(super) fn skin() -> Value {
+    object(
+        "saen.Skin",
+        "one scan of the distributed touch sensor: the taxels with non-zero pressure",
+        json!({
+            "t": t(),
+            "seq": { "type": "integer", "description": "scan number on the sensor's clock" },
+            "stamp": num("when the scan sampled the skin (s, simulated)"),
+            "taxels": { "type": "integer", "description": "number of taxels on the hand" },
+            "index": { "type": "array", "items": { "type": "integer" }, "description": "taxel indices (hand description order) with non-zero pressure" },
+            "pressure": { "type": "array", "items": num("normal pressure (Pa)"), "description": "their pressures, same order as index" }
+        }),
+        &["t", "seq", "stamp", "taxels", "index", "pressure"],
     )
 }

@@ -90,14 +90,41 @@ impl Pose {
     }
 }
 
-/// `/joint_states`.
-#[derive(serde::Serialize)]
+/// `/joint_states` (`foxglove.JointStates`): `{timestamp, t, joints: [{name, position,
+/// velocity}]}`.
 pub(crate) struct JointStateMsg<'a> {
     pub(crate) timestamp: Time,
     pub(crate) t: f64,
     pub(crate) name: &'a [String],
     pub(crate) position: &'a [f64],
     pub(crate) velocity: &'a [f64],
+}
+
+#[derive(serde::Serialize)]
+struct JointMsg<'a> {
+    name: &'a str,
+    position: f64,
+    velocity: f64,
+}
+
+impl Serialize for JointStateMsg<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let joints = Seq(|| {
+            self.name
+                .iter()
+                .zip(self.position.iter().zip(self.velocity))
+                .map(|(name, (p, v))| JointMsg {
+                    name,
+                    position: *p,
+                    velocity: *v,
+                })
+        });
+        let mut m = s.serialize_map(Some(3))?;
+        m.serialize_entry("timestamp", &self.timestamp)?;
+        m.serialize_entry("t", &self.t)?;
+        m.serialize_entry("joints", &joints)?;
+        m.end()
+    }
 }
 
 /// `/saen/control`.
@@ -173,4 +200,27 @@ pub(crate) struct MetricMsg<'a> {
     pub(crate) t: f64,
     pub(crate) name: &'a str,
     pub(crate) value: f64,
+}
+
+/// `/saen/skin`: a scan's non-zero taxels as parallel `index` / `pressure` arrays.
+pub(crate) struct SkinMsg<'a> {
+    pub(crate) t: f64,
+    pub(crate) seq: u64,
+    pub(crate) stamp: f64,
+    pub(crate) pressure: &'a [f64],
+}
+
+impl Serialize for SkinMsg<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        // A NaN is "not zero": it is written (as null) so that a broken taxel shows.
+        let pressed = || self.pressure.iter().enumerate().filter(|(_, p)| **p != 0.0);
+        let mut m = s.serialize_map(Some(6))?;
+        m.serialize_entry("t", &self.t)?;
+        m.serialize_entry("seq", &self.seq)?;
+        m.serialize_entry("stamp", &self.stamp)?;
+        m.serialize_entry("taxels", &self.pressure.len())?;
+        m.serialize_entry("index", &Seq(|| pressed().map(|(i, _)| i)))?;
+        m.serialize_entry("pressure", &Seq(|| pressed().map(|(_, p)| *p)))?;
+        m.end()
+    }
 }

@@ -7,6 +7,10 @@
 //! a Ctrl-C handler that ends the loop) finalizes the file the same way. A killed process
 //! leaves every chunk but the last readable (see [`sink`]).
 //!
+//! A [`MessageTap`] sees every message as it is written (topic, log time, the JSON bytes):
+//! the live viewer stream (`saen-live`) taps the recorder so that what it serves is exactly
+//! what the file holds. [`RunRecorder::stream`] makes a recorder with a tap and no file.
+//!
 //! Memory is set up once: messages are serialized into one reused buffer and a chunk is at
 //! most `chunk_bytes` before it is compressed and written; what grows with the run is the
 //! MCAP summary's chunk index (tens of bytes per chunk).
@@ -34,7 +38,7 @@ use crate::info::{PoseRecord, RunHeader};
 use crate::schema::{self, META_END, META_ROBOT, META_RUN, URDF_ATTACHMENT};
 use crate::{ForceWatch, RecordError, RunInfo};
 use foxglove::{FrameTransformsMsg, SceneModel, ScenePoses, SceneUpdateMsg};
-use json::{ControlMsg, JointStateMsg, MetricMsg, ObjectsMsg, Time, TouchMsg};
+use json::{ControlMsg, JointStateMsg, MetricMsg, ObjectsMsg, SkinMsg, Time, TouchMsg};
 use sink::Sink;
 
 /// How a record is written.
@@ -94,11 +98,48 @@ struct Ids {
     touch: u16,
     objects: u16,
     metrics: u16,
+    skin: u16,
+}
+
+/// Sees every message a [`RunRecorder`] writes, in the order written.
+///
+/// Called in the recording thread, once per message: an implementation must not block (copy
+/// the bytes into a bounded queue and return).
+pub trait MessageTap: Send {
+    /// One message: its topic (one of [`schema::channels`]), log time (simulated ns) and
+    /// JSON bytes.
+    fn message(&mut self, topic: &'static str, log_time_ns: u64, data: &[u8]);
+}
+
+/// Where messages go: the file (if any) and the tap (if any).
+struct Out {
+    sink: Option<Sink>,
+    tap: Option<Box<dyn MessageTap>>,
+    messages: u64,
+}
+
+impl Out {
+    fn write(
+        &mut self,
+        id: u16,
+        topic: &'static str,
+        ns: u64,
+        data: &[u8],
+    ) -> Result<(), RecordError> {
+        if let Some(tap) = self.tap.as_mut() {
+            tap.message(topic, ns, data);
+        }
+        self.messages += 1;
+        match self.sink.as_mut() {
+            Some(sink) => sink.write(id, ns, data),
+            None => Ok(()),
+        }
+    }
 }
 
 /// Writes one run into an MCAP file.
 pub struct RunRecorder {
-    sink: Sink,
+    out: Out,
     ids: Ids,
     buf: Vec<u8>,
     kin: Kinematics,
@@ -128,9 +169,9 @@ fn to_ns(t: f64, last: u64) -> u64 {
 
 fn emit<T: Serialize>(
     buf: &mut Vec<u8>,
-    sink: &mut Sink,
+    out: &mut Out,
     id: u16,
-    topic: &str,
+    topic: &'static str,
     ns: u64,
     msg: &T,
 ) -> Result<(), RecordError> {
@@ -139,7 +180,7 @@ fn emit<T: Serialize>(
         topic: topic.to_string(),
         source,
     })?;
-    sink.write(id, ns, buf)
+    out.write(id, topic, ns, buf)
 }
 
 impl RunRecorder {
@@ -152,7 +193,33 @@ impl RunRecorder {
         config: RecordConfig,
     ) -> Result<Self, RecordError> {
         let path = path.as_ref();
-        let mut sink = Sink::create(path, config.chunk_bytes, config.compress)?;
+        let sink = Sink::create(path, config.chunk_bytes, config.compress)?;
+        Self::open(Some(sink), info, config)
+    }
+
+    /// A recorder without a file: every message goes to `tap` only (same channels, times and
+    /// bytes as a file would get). `finish` then reports an empty path and no chunks.
+    pub fn stream(
+        info: &RunInfo,
+        config: RecordConfig,
+        tap: Box<dyn MessageTap>,
+    ) -> Result<Self, RecordError> {
+        let mut rec = Self::open(None, info, config)?;
+        rec.out.tap = Some(tap);
+        Ok(rec)
+    }
+
+    /// Adds a tap that sees every message written from now on.
+    pub fn with_tap(mut self, tap: Box<dyn MessageTap>) -> Self {
+        self.out.tap = Some(tap);
+        self
+    }
+
+    fn open(
+        mut sink: Option<Sink>,
+        info: &RunInfo,
+        config: RecordConfig,
+    ) -> Result<Self, RecordError> {
         let started_unix_s = SystemTime::now()
             .duration_since(UNIX_EPOCH)
             .map_or(0.0, |d| d.as_secs_f64());
@@ -172,18 +239,23 @@ impl RunRecorder {
             "time".to_string(),
             "log_time = simulated time (ns)".to_string(),
         );
-        sink.metadata(META_RUN, run)?;
-        if let Some(urdf) = &info.urdf {
-            let mut robot = BTreeMap::new();
-            robot.insert("name".to_string(), header.robot.clone());
-            robot.insert("urdf".to_string(), urdf.clone());
-            sink.metadata(META_ROBOT, robot)?;
-            sink.attach(URDF_ATTACHMENT, "application/xml", urdf.as_bytes())?;
-        }
         let mut ids = Vec::new();
-        for spec in schema::channels() {
-            let text = spec.schema.to_string();
-            ids.push(sink.channel(spec.topic, spec.schema_name, text.as_bytes())?);
+        if let Some(sink) = sink.as_mut() {
+            sink.metadata(META_RUN, run)?;
+            if let Some(urdf) = &info.urdf {
+                let mut robot = BTreeMap::new();
+                robot.insert("name".to_string(), header.robot.clone());
+                robot.insert("urdf".to_string(), urdf.clone());
+                sink.metadata(META_ROBOT, robot)?;
+                sink.attach(URDF_ATTACHMENT, "application/xml", urdf.as_bytes())?;
+            }
+            for spec in schema::channels() {
+                let text = spec.schema.to_string();
+                ids.push(sink.channel(spec.topic, spec.schema_name, text.as_bytes())?);
+            }
+            sink.flush_chunk()?;
+        } else {
+            ids.extend((0u16..).take(schema::channels().len()));
         }
         let [
             tf,
@@ -194,15 +266,19 @@ impl RunRecorder {
             touch,
             objects,
             metrics,
+            skin,
         ] = ids[..]
         else {
-            unreachable!("schema::channels lists eight channels")
+            unreachable!("schema::channels lists nine channels")
         };
-        sink.flush_chunk()?;
         let scene_model = SceneModel::new(&info.robot, &info.objects);
         Ok(Self {
             bodies: vec![None; scene_model.body_count()],
-            sink,
+            out: Out {
+                sink,
+                tap: None,
+                messages: 0,
+            },
             ids: Ids {
                 tf,
                 scene,
@@ -212,6 +288,7 @@ impl RunRecorder {
                 touch,
                 objects,
                 metrics,
+                skin,
             },
             buf: Vec::with_capacity(64 * 1024),
             kin: Kinematics::new(Arc::clone(&info.robot.model)),
@@ -227,9 +304,9 @@ impl RunRecorder {
         })
     }
 
-    /// The file being written.
+    /// The file being written (empty for a [`stream`](Self::stream)).
     pub fn path(&self) -> &Path {
-        self.sink.path()
+        self.out.sink.as_ref().map_or(Path::new(""), |s| s.path())
     }
 
     /// Control cycles recorded so far.
@@ -258,7 +335,7 @@ impl RunRecorder {
         if self.kin.update(c.q).is_err() {
             self.non_finite_cycles += 1;
         }
-        let Self { buf, sink, ids, .. } = self;
+        let Self { buf, out, ids, .. } = self;
         let joints = JointStateMsg {
             timestamp: Time::from_ns(ns),
             t: c.t,
@@ -266,7 +343,7 @@ impl RunRecorder {
             position: c.q,
             velocity: c.qd,
         };
-        emit(buf, sink, ids.joints, schema::JOINT_STATES, ns, &joints)?;
+        emit(buf, out, ids.joints, schema::JOINT_STATES, ns, &joints)?;
         let control = ControlMsg {
             t: c.t,
             state: c.state,
@@ -274,7 +351,7 @@ impl RunRecorder {
             rank: c.rank,
             points: c.points,
         };
-        emit(buf, sink, ids.control, schema::CONTROL, ns, &control)?;
+        emit(buf, out, ids.control, schema::CONTROL, ns, &control)?;
         if !c.forces.is_empty() {
             let touch = TouchMsg {
                 t: c.t,
@@ -282,7 +359,7 @@ impl RunRecorder {
                 forces: c.forces,
                 watches: &self.watches,
             };
-            emit(buf, sink, ids.touch, schema::TOUCH, ns, &touch)?;
+            emit(buf, out, ids.touch, schema::TOUCH, ns, &touch)?;
         }
         let every = |n: u32| self.cycles.is_multiple_of(u64::from(n.max(1)));
         let (write_tf, write_scene) = (
@@ -297,7 +374,7 @@ impl RunRecorder {
     }
 
     fn write_poses(&mut self, ns: u64, tf: bool, scene: bool) -> Result<(), RecordError> {
-        let Self { buf, sink, ids, .. } = self;
+        let Self { buf, out, ids, .. } = self;
         let poses = || ScenePoses {
             kin: &self.kin,
             base_in_world: &self.base_in_world,
@@ -309,14 +386,14 @@ impl RunRecorder {
                 model: &self.scene,
                 poses: poses(),
             };
-            emit(buf, sink, ids.tf, schema::TF, ns, &msg)?;
+            emit(buf, out, ids.tf, schema::TF, ns, &msg)?;
         }
         if scene {
             let msg = SceneUpdateMsg {
                 model: &self.scene,
                 poses: poses(),
             };
-            emit(buf, sink, ids.scene, schema::SCENE, ns, &msg)?;
+            emit(buf, out, ids.scene, schema::SCENE, ns, &msg)?;
         }
         Ok(())
     }
@@ -353,7 +430,7 @@ impl RunRecorder {
         let msg = ObjectsMsg { t, bodies, joints };
         emit(
             &mut self.buf,
-            &mut self.sink,
+            &mut self.out,
             self.ids.objects,
             schema::OBJECTS,
             ns,
@@ -367,7 +444,7 @@ impl RunRecorder {
         self.last_ns = ns;
         emit(
             &mut self.buf,
-            &mut self.sink,
+            &mut self.out,
             self.ids.transitions,
             schema::TRANSITIONS,
             ns,
@@ -383,9 +460,37 @@ impl RunRecorder {
         let msg = MetricMsg { t, name, value };
         emit(
             &mut self.buf,
-            &mut self.sink,
+            &mut self.out,
             self.ids.metrics,
             schema::METRICS,
+            ns,
+            &msg,
+        )
+    }
+
+    /// Records one touch scan on `/saen/skin`: the taxels whose pressure (Pa) is not zero.
+    /// Call it when the sensor delivers a new scan (`seq` changed). Non-finite pressures are
+    /// written as `null`.
+    pub fn skin(
+        &mut self,
+        t: f64,
+        seq: u64,
+        stamp: f64,
+        pressure: &[f64],
+    ) -> Result<(), RecordError> {
+        let ns = to_ns(t, self.last_ns);
+        self.last_ns = ns;
+        let msg = SkinMsg {
+            t,
+            seq,
+            stamp,
+            pressure,
+        };
+        emit(
+            &mut self.buf,
+            &mut self.out,
+            self.ids.skin,
+            schema::SKIN,
             ns,
             &msg,
         )
@@ -394,7 +499,10 @@ impl RunRecorder {
     /// Closes the open chunk and hands it to the operating system now (normally chunks close
     /// when full). Useful before a step that might not come back.
     pub fn flush(&mut self) -> Result<(), RecordError> {
-        self.sink.flush_chunk()
+        match self.out.sink.as_mut() {
+            Some(sink) => sink.flush_chunk(),
+            None => Ok(()),
+        }
     }
 
     /// Finalizes the record: metadata `saen.end` (`how = finish`), the summary and footer.
@@ -403,10 +511,14 @@ impl RunRecorder {
     }
 
     fn finalize(&mut self, how: &str) -> Result<RecordSummary, RecordError> {
+        let (path, chunks) = match &self.out.sink {
+            Some(s) => (s.path().to_path_buf(), s.chunks + u64::from(s.messages > 0)),
+            None => (PathBuf::new(), 0),
+        };
         let summary = RecordSummary {
-            path: self.sink.path().to_path_buf(),
-            messages: self.sink.messages,
-            chunks: self.sink.chunks + u64::from(self.sink.messages > 0),
+            path,
+            messages: self.out.messages,
+            chunks,
             cycles: self.cycles,
             non_finite_cycles: self.non_finite_cycles,
             sim_end_s: self.last_ns as f64 * 1e-9,
@@ -422,8 +534,12 @@ impl RunRecorder {
             "non_finite_cycles".to_string(),
             summary.non_finite_cycles.to_string(),
         );
-        self.sink.metadata(META_END, end)?;
-        self.sink.finish()?;
+        if let Some(sink) = self.out.sink.as_mut() {
+            sink.metadata(META_END, end)?;
+            sink.finish()?;
+        }
+        self.out.sink = None;
+        self.out.tap = None;
         Ok(summary)
     }
 }
@@ -432,7 +548,8 @@ impl Drop for RunRecorder {
     /// Finalizes a record that was not finished (`saen.end` says `how = drop`). Errors are
     /// dropped too: the chunks already written stay readable either way.
     fn drop(&mut self) {
-        if self.sink.is_open() {
+        let open = self.out.sink.as_ref().is_some_and(Sink::is_open) || self.out.tap.is_some();
+        if open {
             let _ = self.finalize("drop");
         }
     }

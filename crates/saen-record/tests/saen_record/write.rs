@@ -70,12 +70,13 @@ fn every_channel_has_its_schema_and_encodings() {
     let expected = [
         (schema::TF, "foxglove.FrameTransforms"),
         (schema::SCENE, "foxglove.SceneUpdate"),
-        (schema::JOINT_STATES, "saen.JointState"),
+        (schema::JOINT_STATES, "foxglove.JointStates"),
         (schema::TRANSITIONS, "saen.Transition"),
         (schema::CONTROL, "saen.Control"),
         (schema::TOUCH, "saen.Touch"),
         (schema::OBJECTS, "saen.Objects"),
         (schema::METRICS, "saen.Metric"),
+        (schema::SKIN, "saen.Skin"),
     ];
     assert_eq!(r.channels.len(), expected.len());
     for (topic, name) in expected {
@@ -124,18 +125,14 @@ fn joint_states_carry_names_positions_velocities() {
     let names: Vec<String> = run.robot.model.dof_names().map(str::to_string).collect();
     assert_eq!(names.len(), 22);
     let m = &js[120].1;
-    let got_names: Vec<&str> = m["name"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_str().unwrap())
-        .collect();
+    let joints = m["joints"].as_array().unwrap();
+    let got_names: Vec<&str> = joints.iter().map(|j| j["name"].as_str().unwrap()).collect();
     assert_eq!(got_names, names);
     let q = run.q(120);
-    for (i, v) in m["position"].as_array().unwrap().iter().enumerate() {
-        assert!((v.as_f64().unwrap() - q[i]).abs() < 1e-12);
+    for (i, j) in joints.iter().enumerate() {
+        assert!((j["position"].as_f64().unwrap() - q[i]).abs() < 1e-12);
+        assert!(j["velocity"].is_number());
     }
-    assert_eq!(m["velocity"].as_array().unwrap().len(), 22);
     assert_eq!(m["timestamp"]["sec"], 0);
     assert_eq!(m["timestamp"]["nsec"], 600_000_000);
 }
@@ -148,8 +145,8 @@ fn non_finite_values_are_written_as_null() {
     let touch = &r.messages[schema::TOUCH][37].1;
     assert!(touch["forces"][WATCHED[0]].is_null());
     let js = &r.messages[schema::JOINT_STATES][37].1;
-    assert!(js["position"][3].is_null());
-    assert!(js["position"][2].is_number());
+    assert!(js["joints"][3]["position"].is_null());
+    assert!(js["joints"][2]["position"].is_number());
 }
 
 #[test]
@@ -325,4 +322,83 @@ fn a_wrong_dof_count_is_an_error_not_a_panic() {
         .unwrap_err();
     assert!(err.to_string().contains("expected 22"), "{err}");
     rec.finish().unwrap();
+}
+
+/// What a tap sees: every message, in order, with its topic and log time.
+#[derive(Clone, Default)]
+struct Seen(std::sync::Arc<std::sync::Mutex<Vec<(&'static str, u64, Vec<u8>)>>>);
+
+impl saen_record::MessageTap for Seen {
+    fn message(&mut self, topic: &'static str, log_time_ns: u64, data: &[u8]) {
+        self.0
+            .lock()
+            .unwrap()
+            .push((topic, log_time_ns, data.to_vec()));
+    }
+}
+
+#[test]
+fn a_tap_sees_the_bytes_the_file_holds_and_a_stream_needs_no_file() {
+    let robot = saen_model::Robot::load("right-hand").unwrap();
+    let info = saen_record::RunInfo::new("tap", &robot);
+    let q = robot.model.neutral_dofs();
+    let qd = vec![0.0; q.len()];
+    let mut pressure = vec![0.0; robot.hand.taxels.len()];
+    pressure[3] = 120.0;
+    pressure[7] = f64::NAN;
+    let write = |rec: &mut saen_record::RunRecorder| {
+        for k in 0..30 {
+            let c = saen_record::Cycle {
+                t: k as f64 * 0.005,
+                q: &q,
+                qd: &qd,
+                state: "s",
+                e: 0.0,
+                rank: 1,
+                points: &[],
+                forces: &[],
+            };
+            rec.cycle(&c).unwrap();
+        }
+        rec.skin(0.15, 7, 0.14, &pressure).unwrap();
+    };
+    let dir = crate::tmp();
+    let path = dir.path().join("tap.mcap");
+    let seen = Seen::default();
+    let mut rec = saen_record::RunRecorder::create(&path, &info, RecordConfig::default())
+        .unwrap()
+        .with_tap(Box::new(seen.clone()));
+    write(&mut rec);
+    let summary = rec.finish().unwrap();
+    let tapped = seen.0.lock().unwrap().clone();
+    assert_eq!(tapped.len() as u64, summary.messages);
+    let r = raw(&path);
+    let mut in_file: Vec<(u64, &str)> = Vec::new();
+    for (topic, msgs) in &r.messages {
+        in_file.extend(msgs.iter().map(|(t, _)| (*t, topic.as_str())));
+    }
+    assert_eq!(in_file.len(), tapped.len());
+    let skin = tapped.iter().find(|(t, _, _)| *t == schema::SKIN).unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&skin.2).unwrap();
+    assert_eq!(v["index"], serde_json::json!([3, 7]));
+    assert_eq!(v["pressure"], serde_json::json!([120.0, null]));
+    assert_eq!(v["taxels"], robot.hand.taxels.len());
+    assert_eq!(r.messages[schema::SKIN][0].1, v);
+
+    let streamed = Seen::default();
+    let mut rec = saen_record::RunRecorder::stream(
+        &info,
+        RecordConfig::default(),
+        Box::new(streamed.clone()),
+    )
+    .unwrap();
+    write(&mut rec);
+    let summary = rec.finish().unwrap();
+    assert_eq!(summary.path, std::path::PathBuf::new());
+    assert_eq!(summary.chunks, 0);
+    let streamed = streamed.0.lock().unwrap().clone();
+    let strip = |v: &[(&'static str, u64, Vec<u8>)]| -> Vec<(&'static str, u64)> {
+        v.iter().map(|(t, ns, _)| (*t, *ns)).collect()
+    };
+    assert_eq!(strip(&streamed), strip(&tapped));
 }

@@ -72,9 +72,19 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     if let Some(dir) = &args.plots {
         std::fs::create_dir_all(dir).into_diagnostic()?;
     }
-    let mut recording = match &record_path {
-        Some(p) => Some(Recording::create(p, &task, &scenario, &plant)?),
+    let live = match args.live {
+        Some(addr) => Some(record::start_live(addr, &task)?),
         None => None,
+    };
+    let mut recording = match (&record_path, &live) {
+        (None, None) => None,
+        (p, l) => Some(Recording::create(
+            p.as_deref(),
+            l.as_ref(),
+            &task,
+            &scenario,
+            &plant,
+        )?),
     };
     let mut runner =
         Runner::new(task, &mut plant, &RunnerOptions::default()).map_err(|e| miette!("{e}"))?;
@@ -106,6 +116,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         k += 1;
         if let Some(rec) = recording.as_mut() {
             rec.cycle(&runner, &plant, &watched, &mut written, k)?;
+            rec.skin(runner.time(), &mut plant)?;
             metrics.update(plant.time(), plant.sim(), |t, n, v| rec.metric(t, n, v))?;
         } else {
             metrics.update(plant.time(), plant.sim(), |_, _, _| Ok(()))?;
@@ -139,6 +150,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         Some(rec) => Some(rec.finish()?),
         None => None,
     };
+    let live_summary = live.map(saen_live::Live::finish);
     print!(
         "{}",
         summary::text(
@@ -150,7 +162,13 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             &metrics
         )
     );
-    if let Some(s) = &record_summary {
+    if let Some(s) = &live_summary {
+        println!(
+            "live: {} messages queued, {} dropped (oldest first, publisher behind), {} published, {} skin images, {} subscriptions",
+            s.queued, s.dropped, s.published, s.skin_images, s.subscriptions
+        );
+    }
+    if let Some(s) = record_summary.as_ref().filter(|_| record_path.is_some()) {
         println!(
             "record: {} ({} messages, {} chunks)",
             s.path.display(),

@@ -1,13 +1,16 @@
-//! Writing the run record while `saen run` goes.
+//! Writing the run record while `saen run` goes, to the file and/or the live stream.
 
+use std::net::SocketAddr;
 use std::path::Path;
 
 use miette::{Result, miette};
+use saen_live::{Live, LiveConfig};
 use saen_record::{
     BodyPose, Cycle, ObjectJoint, PointKind, PointShare, RecordConfig, RecordSummary, RunInfo,
     RunRecorder, TransitionEvent,
 };
 use saen_sim::{Scenario, SimPlant};
+use saen_task::plant::Plant;
 use saen_task::runner::Runner;
 use saen_task::{PointReference, Task};
 
@@ -16,6 +19,18 @@ use super::metrics::Watched;
 pub struct Recording {
     rec: RunRecorder,
     objects_every: u64,
+    last_scan: Option<u64>,
+}
+
+/// Starts the live server (`--live`) and says where on stderr.
+pub fn start_live(addr: SocketAddr, task: &Task) -> Result<Live> {
+    let live = Live::start(addr, Some(&task.robot), &LiveConfig::default())
+        .map_err(|e| miette!("--live: {e}"))?;
+    eprintln!(
+        "live: ws://{} (Foxglove: open connection, Foxglove WebSocket)",
+        live.addr()
+    );
+    Ok(live)
 }
 
 fn err(e: impl std::fmt::Display) -> miette::Report {
@@ -23,14 +38,46 @@ fn err(e: impl std::fmt::Display) -> miette::Report {
 }
 
 impl Recording {
-    pub fn create(path: &Path, task: &Task, scenario: &Scenario, plant: &SimPlant) -> Result<Self> {
+    /// A record in the file at `path`, the live stream `live`, or both (at least one).
+    pub fn create(
+        path: Option<&Path>,
+        live: Option<&Live>,
+        task: &Task,
+        scenario: &Scenario,
+        plant: &SimPlant,
+    ) -> Result<Self> {
         let mut info = RunInfo::from_task(task);
         info.base_in_world = plant.sim().base_pose();
         info.scenario = Some(scenario.name.clone());
         let config = RecordConfig::default();
         let objects_every = u64::from(config.transforms_every.max(1));
-        let rec = RunRecorder::create(path, &info, config).map_err(err)?;
-        Ok(Self { rec, objects_every })
+        let rec = match (path, live) {
+            (Some(p), None) => RunRecorder::create(p, &info, config),
+            (Some(p), Some(l)) => {
+                RunRecorder::create(p, &info, config).map(|r| r.with_tap(Box::new(l.tap())))
+            }
+            (None, Some(l)) => RunRecorder::stream(&info, config, Box::new(l.tap())),
+            (None, None) => return Err(miette!("nothing to record to")),
+        }
+        .map_err(err)?;
+        Ok(Self {
+            rec,
+            objects_every,
+            last_scan: None,
+        })
+    }
+
+    /// Records the touch sensor's latest scan on `/saen/skin` when it is a new one.
+    pub fn skin(&mut self, t: f64, plant: &mut SimPlant) -> Result<()> {
+        let Some(scan) = plant.touch() else {
+            return Ok(());
+        };
+        let f = scan.frame;
+        if self.last_scan == Some(f.seq) {
+            return Ok(());
+        }
+        self.last_scan = Some(f.seq);
+        self.rec.skin(t, f.seq, f.stamp, &f.pressure).map_err(err)
     }
 
     /// Records the cycle just run: objects (decimated), joints, control,
