@@ -87,7 +87,19 @@ fn run_live_streams_tf_scene_and_skin_image_and_replay_streams_the_record_in_ord
         "127.0.0.1:0",
     ]);
     let mut c = Client::connect(addr, WITHIN);
-    c.wait_for_channels(&["/tf", "/scene", IMAGE], WITHIN);
+    c.wait_for_channels(&["/tf", "/scene", "/joint_states", IMAGE], WITHIN);
+    let advertised = |topic: &str| {
+        let a = c.channels.values().find(|a| a.topic == topic).unwrap();
+        (a.encoding.clone(), a.schema_name.clone())
+    };
+    assert_eq!(
+        advertised("/joint_states"),
+        ("json".into(), "foxglove.JointStates".into())
+    );
+    assert_eq!(
+        advertised(IMAGE),
+        ("protobuf".into(), "foxglove.RawImage".into())
+    );
     c.subscribe(&["/tf", "/scene", IMAGE]);
     let has = |got: &[client::Received], t: &str| got.iter().any(|r| r.topic == t);
     let got = c.collect(WITHIN, |g| {

@@ -34,6 +34,8 @@ pub struct Client {
     ws: WebSocket<MaybeTlsStream<TcpStream>>,
     pub channels: BTreeMap<u64, Advertised>,
     subscriptions: BTreeMap<u32, u64>,
+    /// The connection ended.
+    pub closed: bool,
 }
 
 impl Client {
@@ -63,6 +65,7 @@ impl Client {
                         ws,
                         channels: BTreeMap::new(),
                         subscriptions: BTreeMap::new(),
+                        closed: false,
                     };
                 }
                 Err(e) if Instant::now() < until => {
@@ -83,7 +86,11 @@ impl Client {
             {
                 return None;
             }
-            Err(e) => panic!("websocket: {e}"),
+            // The server went away (the run or replay ended): nothing more will come.
+            Err(_) => {
+                self.closed = true;
+                return None;
+            }
         };
         match msg {
             Message::Text(text) => {
@@ -116,9 +123,10 @@ impl Client {
                 assert_eq!(b[0], 1, "binary op must be MessageData");
                 let sub = u32::from_le_bytes(b[1..5].try_into().unwrap());
                 let log_time = u64::from_le_bytes(b[5..13].try_into().unwrap());
-                let channel = self.subscriptions[&sub];
+                // A message may still arrive after its channel was unadvertised (at shutdown).
+                let channel = self.subscriptions.get(&sub)?;
                 Some(Received {
-                    topic: self.channels[&channel].topic.clone(),
+                    topic: self.channels.get(channel)?.topic.clone(),
                     log_time,
                     payload: b[13..].to_vec(),
                 })
@@ -134,7 +142,10 @@ impl Client {
             .iter()
             .all(|t| self.channels.values().any(|c| c.topic == *t))
         {
-            assert!(Instant::now() < until, "not advertised in time: {topics:?}");
+            assert!(
+                Instant::now() < until && !self.closed,
+                "not advertised in time: {topics:?}"
+            );
             let _ = self.next();
         }
     }
@@ -161,7 +172,7 @@ impl Client {
     ) -> Vec<Received> {
         let until = Instant::now() + within;
         let mut got = Vec::new();
-        while Instant::now() < until && !done(&got) {
+        while Instant::now() < until && !self.closed && !done(&got) {
             if let Some(r) = self.next() {
                 got.push(r);
             }
