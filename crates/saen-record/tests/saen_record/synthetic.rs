@@ -332,6 +332,14 @@ impl Synthetic {
                 forces: &forces,
             })
             .expect("cycle");
+            if k % 4 == 0 {
+                // a touch scan every 20 ms: one taxel pressed, walking over the skin
+                let mut pressure = vec![0.0; self.robot.hand.taxels.len()];
+                if let Some(p) = pressure.get_mut(k / 4 % self.robot.hand.taxels.len().max(1)) {
+                    *p = 1500.0;
+                }
+                rec.skin(t, (k / 4) as u64, t, &pressure).expect("skin");
+            }
             if k % 100 == 99 {
                 rec.metric(t, "cut_length_m", 0.001 * k as f64)
                     .expect("metric");
