@@ -3,6 +3,7 @@
 
 mod metrics;
 mod record;
+mod scan;
 mod summary;
 
 use std::path::PathBuf;
@@ -104,6 +105,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     let mut written = 0;
     let mut metrics = metrics::Metrics::default();
     let mut k: u64 = 0;
+    let mut seen = scan::Seen::default();
     loop {
         if stop.load(Ordering::SeqCst) {
             end = RunEnd::Interrupted;
@@ -112,11 +114,14 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         if runner.time() >= args.until - 1e-9 {
             break;
         }
-        let outcome = runner.step(&mut plant);
+        let outcome = runner.step(&mut scan::SeenScan {
+            plant: &mut plant,
+            seen: &mut seen,
+        });
         k += 1;
         if let Some(rec) = recording.as_mut() {
             rec.cycle(&runner, &plant, &watched, &mut written, k)?;
-            rec.skin(runner.time(), &mut plant)?;
+            rec.skin(runner.time(), &seen)?;
             metrics.update(plant.time(), plant.sim(), |t, n, v| rec.metric(t, n, v))?;
         } else {
             metrics.update(plant.time(), plant.sim(), |_, _, _| Ok(()))?;

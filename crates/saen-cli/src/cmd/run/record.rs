@@ -10,11 +10,11 @@ use saen_record::{
     RunRecorder, TransitionEvent,
 };
 use saen_sim::{Scenario, SimPlant};
-use saen_task::plant::Plant;
 use saen_task::runner::Runner;
 use saen_task::{PointReference, Task};
 
 use super::metrics::Watched;
+use super::scan::Seen;
 
 pub struct Recording {
     rec: RunRecorder,
@@ -67,17 +67,18 @@ impl Recording {
         })
     }
 
-    /// Records the touch sensor's latest scan on `/saen/skin` when it is a new one.
-    pub fn skin(&mut self, t: f64, plant: &mut SimPlant) -> Result<()> {
-        let Some(scan) = plant.touch() else {
+    /// Records the scan the runner read on `/saen/skin` when it is a new one.
+    pub fn skin(&mut self, t: f64, seen: &Seen) -> Result<()> {
+        let Some(seq) = seen.seq else {
             return Ok(());
         };
-        let f = scan.frame;
-        if self.last_scan == Some(f.seq) {
+        if self.last_scan == Some(seq) {
             return Ok(());
         }
-        self.last_scan = Some(f.seq);
-        self.rec.skin(t, f.seq, f.stamp, &f.pressure).map_err(err)
+        self.last_scan = Some(seq);
+        self.rec
+            .skin(t, seq, seen.stamp, &seen.pressure)
+            .map_err(err)
     }
 
     /// Records the cycle just run: objects (decimated), joints, control,
