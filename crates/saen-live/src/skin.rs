@@ -228,18 +228,21 @@ fn color([r, g, b]: [u8; 3], a: f64) -> Color {
     }
 }
 
+/// One taxel's tile: `(taxel, pose in its link's frame, side (m))`.
+type Tile = (usize, Pose, f64);
+
 /// The taxels as thin tiles on the links, one scene entity per link (`skin/<link>`, posed in
 /// the link's frame, so `/tf` carries them along).
 pub struct SkinScene {
-    /// `(link name, [(taxel, tile pose in the link frame, tile side)])`.
-    links: Vec<(String, Vec<(usize, Pose, f64)>)>,
+    /// `(link name, its tiles)`.
+    links: Vec<(String, Vec<Tile>)>,
 }
 
 impl SkinScene {
     /// Tiles for every taxel of `robot`: centred on the taxel, its face along the skin normal,
     /// as wide as the square of its area.
     pub fn new(robot: &Robot) -> Self {
-        let mut links: Vec<(String, Vec<(usize, Pose, f64)>)> = Vec::new();
+        let mut links: Vec<(String, Vec<Tile>)> = Vec::new();
         let names = robot.model.links();
         for (t, taxel) in robot.hand.taxels.taxels().iter().enumerate() {
             let Some(link) = names.get(taxel.link.index()) else {
@@ -298,7 +301,7 @@ impl SkinScene {
                             _ => (heat(0.0), 0.35),
                         };
                         CubePrimitive {
-                            pose: Some(pose.clone()),
+                            pose: Some(*pose),
                             size: Some(Vector3 {
                                 x: *side,
                                 y: *side,

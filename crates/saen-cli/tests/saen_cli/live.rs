@@ -20,6 +20,8 @@ const WITHIN: Duration = Duration::from_secs(30);
 const IMAGE: &str = "/saen/skin/image";
 
 /// Starts `saen <args>` and returns it with the address from its `live: ws://…` line.
+// The child is returned to the caller, which waits for it in `finish`.
+#[allow(clippy::zombie_processes)]
 fn spawn_live(args: &[&str]) -> (Child, SocketAddr, mpsc::Receiver<String>) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_saen"))
         .args(args)
@@ -58,6 +60,7 @@ fn finish(mut child: Child) -> String {
         }
         if Instant::now() > until {
             let _ = child.kill();
+            let _ = child.wait();
             panic!("saen did not finish in time");
         }
         std::thread::sleep(Duration::from_millis(50));

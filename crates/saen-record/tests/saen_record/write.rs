@@ -326,7 +326,10 @@ fn a_wrong_dof_count_is_an_error_not_a_panic() {
 
 /// What a tap sees: every message, in order, with its topic and log time.
 #[derive(Clone, Default)]
-struct Seen(std::sync::Arc<std::sync::Mutex<Vec<(&'static str, u64, Vec<u8>)>>>);
+struct Seen(std::sync::Arc<std::sync::Mutex<Vec<Tapped>>>);
+
+/// `(topic, log time, bytes)` of one tapped message.
+type Tapped = (&'static str, u64, Vec<u8>);
 
 impl saen_record::MessageTap for Seen {
     fn message(&mut self, topic: &'static str, log_time_ns: u64, data: &[u8]) {
@@ -397,7 +400,7 @@ fn a_tap_sees_the_bytes_the_file_holds_and_a_stream_needs_no_file() {
     assert_eq!(summary.path, std::path::PathBuf::new());
     assert_eq!(summary.chunks, 0);
     let streamed = streamed.0.lock().unwrap().clone();
-    let strip = |v: &[(&'static str, u64, Vec<u8>)]| -> Vec<(&'static str, u64)> {
+    let strip = |v: &[Tapped]| -> Vec<(&'static str, u64)> {
         v.iter().map(|(t, ns, _)| (*t, *ns)).collect()
     };
     assert_eq!(strip(&streamed), strip(&tapped));
