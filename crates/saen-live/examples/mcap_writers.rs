@@ -269,6 +269,8 @@ fn main() {
 
     let sdk_json = out.join("sdk-json.mcap");
     let t_sdk_json = time_it(5, || {
+        // The SDK creates a new file and refuses to overwrite one.
+        let _ = std::fs::remove_file(&sdk_json);
         let ctx = Context::new();
         let raw: BTreeMap<_, _> = chans
             .iter()
@@ -310,6 +312,7 @@ fn main() {
         .collect();
     let sdk_proto = out.join("sdk-protobuf.mcap");
     let t_sdk_proto = time_it(5, || {
+        let _ = std::fs::remove_file(&sdk_proto);
         let ctx = Context::new();
         let tf = ctx.channel_builder("/tf").build::<FrameTransforms>();
         let scene = ctx.channel_builder("/scene").build::<SceneUpdate>();
