@@ -17,7 +17,7 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Run a task in the embedded simulator (the main command).
+    /// Run a task in the embedded simulator or, with --hardware, on a servo hand.
     Run(RunArgs),
     /// Show a robot: kinematic tree, DOFs, coupled joints, limits, locations.
     Model(ModelArgs),
@@ -27,7 +27,9 @@ pub enum Command {
     Bench(BenchArgs),
     /// One-shot analysis of an action: θ̇, E, rank and each point's share.
     Solve(SolveArgs),
-    /// Load and validate a task file without running it (exit 1 on errors).
+    /// Validate a task file (and its scenario), a scenario, a hand
+    /// description, a URDF or touch settings, or every such file in a folder,
+    /// without running anything (exit 1 on errors).
     Check(CheckArgs),
     /// Draw a task's State network (DOT, Mermaid or SVG).
     Graph(GraphArgs),
@@ -35,8 +37,41 @@ pub enum Command {
     Touch(TouchArgs),
     /// Plot a run record (.mcap): State timeline, forces, E, joints, hand postures (PNG + SVG).
     Plot(PlotArgs),
+    /// Emulate a hardware file's Dynamixel servos on a pseudo-terminal, with faults.
+    Emulate(EmulateArgs),
+    /// Run N randomized variants of a task's scenario in parallel and judge
+    /// each by the scenario's outcomes: success rate, interval, worst variant.
+    Sweep(SweepArgs),
     /// Stream a run record (.mcap) to Foxglove live, at its recorded pace.
     Replay(ReplayArgs),
+}
+
+/// `saen sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The task file (TOML).
+    pub task: PathBuf,
+    /// Scenario file (default: the task's `scenario`).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Number of variants (indices 0 to N−1).
+    #[arg(long)]
+    pub variants: u64,
+    /// Seed the variants are drawn from.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Worker threads (default: the available cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Simulated time per variant (s).
+    #[arg(long, default_value_t = 40.0)]
+    pub until: f64,
+    /// Write the results as JSON here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// No line per finished variant while running.
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 /// `saen replay`.
@@ -68,7 +103,8 @@ pub struct PlotArgs {
 /// `saen check`.
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The task file (TOML).
+    /// The file (its kind is recognised) or a folder (every `.toml` and
+    /// `.urdf` file in it).
     pub task: PathBuf,
 }
 
@@ -117,6 +153,12 @@ pub struct RunArgs {
     /// Pace the run to wall-clock time (default: as fast as possible).
     #[arg(long)]
     pub realtime: bool,
+    /// Run variant K of the scenario's `[sweep]` (as `saen sweep` ran it).
+    #[arg(long, value_name = "K")]
+    pub variant: Option<u64>,
+    /// The seed of `--variant` (as given to `saen sweep`).
+    #[arg(long, default_value_t = 0, requires = "variant")]
+    pub seed: u64,
     /// Serve the run live to Foxglove (WebSocket) on ADDR; without ADDR on 127.0.0.1:8765
     /// (loopback only). Port 0 picks a free port (printed on stderr).
     #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = "127.0.0.1:8765")]
@@ -124,6 +166,47 @@ pub struct RunArgs {
     /// No progress line.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Run on a Dynamixel servo hand described by this hardware file (TOML, see
+    /// docs/hardware.md) instead of the simulator.
+    #[arg(long, value_name = "HARDWARE.toml", conflicts_with_all = ["scenario", "realtime"])]
+    pub hardware: Option<PathBuf>,
+    /// Serial port of the servo bus (overrides the hardware file's; may be an emulator's
+    /// link).
+    #[arg(long, requires = "hardware")]
+    pub port: Option<PathBuf>,
+}
+
+/// `saen emulate`.
+#[derive(Debug, Args)]
+pub struct EmulateArgs {
+    /// The hardware file whose servos to emulate.
+    pub hardware: PathBuf,
+    /// Where to link the pseudo-terminal (pass it to `saen run --port`).
+    #[arg(long)]
+    pub link: PathBuf,
+    /// A servo stops answering: ID (never answers) or ID@SECONDS after the run start
+    /// (repeatable).
+    #[arg(long, value_name = "ID[@S]")]
+    pub drop: Vec<String>,
+    /// A servo raises a hardware error (overload) at ID@SECONDS after the run start
+    /// (repeatable).
+    #[arg(long, value_name = "ID@S")]
+    pub alert: Vec<String>,
+    /// Fraction of status packets sent with a corrupted CRC (from --faults-from on).
+    #[arg(long, default_value_t = 0.0, value_name = "RATE")]
+    pub crc_error_rate: f64,
+    /// Send every status packet this late (ms; from --faults-from on).
+    #[arg(long, default_value_t = 0.0, value_name = "MS")]
+    pub late_ms: f64,
+    /// When CRC corruption and lateness begin (s after the run start: the first torque on).
+    #[arg(long, default_value_t = 0.0, value_name = "S")]
+    pub faults_from: f64,
+    /// Close the pseudo-terminal this long after the run start (s).
+    #[arg(long, value_name = "S")]
+    pub vanish_after: Option<f64>,
+    /// Seed of the CRC corruption's random numbers.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }
 
 /// `saen model`.

@@ -37,8 +37,9 @@
 //! every collision shape as cube/sphere/cylinder primitives posed in the `world` frame, z up; a
 //! capsule is a cylinder and two spheres), both decimated ([`RecordConfig`]). saen's own
 //! channels are `/joint_states`, `/saen/transitions`, `/saen/control`, `/saen/touch`,
-//! `/saen/objects`, `/saen/metrics` and `/saen/skin` (each touch scan's pressed taxels)
-//! ([`schema`] lists topics, fields and units). The URDF is
+//! `/saen/objects`, `/saen/metrics`, `/saen/contacts` (every contact on the hand, base frame,
+//! and whether covered skin sensed it), `/saen/operator` and `/saen/skin` (each touch scan's
+//! pressed taxels) ([`schema`] lists topics, fields and units). The URDF is
 //! stored as metadata `saen.robot` and attachment `robot.urdf`; the run's States, DOF names,
 //! force thresholds and scenario shapes as metadata `saen.run` ([`RunHeader`]).
 //!
@@ -90,11 +91,12 @@ pub use info::{
 };
 pub use plot::{plot, plot_record};
 pub use read::{
-    BodySample, ChannelStats, ControlSample, ForceSample, JointAngle, JointSample, MetricSample,
-    ObjectsSample, PointSample, Record, RecordEnd, TouchSample, TransitionSample,
+    BodySample, ChannelStats, ContactPointSample, ContactsSample, ControlSample, ForceSample,
+    JointAngle, JointSample, MAX_CHUNK_BYTES, MAX_RECORD_BYTES, MetricSample, ObjectsSample,
+    OperatorSample, PointSample, Record, RecordEnd, TouchSample, TransitionSample,
 };
 pub use watch::ForceWatch;
 pub use write::{
-    BodyPose, Cycle, MessageTap, ObjectJoint, PointKind, PointShare, RecordConfig, RecordSummary,
-    RunRecorder, TransitionEvent, WORLD_FRAME,
+    BodyPose, ContactSample, Cycle, MessageTap, ObjectJoint, OperatorEvent, PointKind, PointShare,
+    RecordConfig, RecordSummary, RunRecorder, TransitionEvent, WORLD_FRAME,
 };

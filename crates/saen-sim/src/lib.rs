@@ -32,10 +32,17 @@
 //!   springs (a 10 N press sinks ~0.1 mm), friction per material, and per
 //!   link the contact points, outward normals and normal forces in the link
 //!   frame, from the solver's impulses: what `saen-touch` turns into taxels.
+//!   [`SimPlant::hand_contacts`] lists them in the robot's base frame with
+//!   whether covered skin sensed each ([`HandContact`]), and
+//!   [`SimPlant::contact_tally`] counts per link how often the hand was
+//!   touched on bare skin — what run records and the run summary show.
 //! * **Scenarios** ([`scenario`]): the environment, objects (boxes, spheres,
 //!   capsules, cylinders, compounds, scissors on a pivot, paper that records
 //!   cuts, soft sponges), initial poses, and a scripted operator (place,
 //!   press, remove; at a time or on entering a SAEN state), from TOML.
+//! * **Sweeps** ([`sweep`]): variants of a scenario drawn from its
+//!   `[sweep]` ranges, run in parallel and judged by its `[[outcomes]]`
+//!   ([`sweep::run_variant`] is the one per-variant function).
 //!
 //! What it is not: no controller, no touch model (taxels, spread, scan
 //! period), no run records. Frames: the world frame is z up; every pose and
@@ -64,18 +71,21 @@ mod config;
 mod contacts;
 mod convert;
 mod error;
+mod hand_contacts;
 mod hooks;
 pub mod objects;
 mod plant;
 pub mod scenario;
 mod shapes;
 mod sim;
+pub mod sweep;
 mod task_plant;
 
 pub use config::{ContactConfig, ServoConfig, SimConfig};
 pub use contacts::{ContactPoint, LinkContacts};
 pub use error::{ScenarioError, SimError};
+pub use hand_contacts::{ContactTally, HandContact, LinkTally, MAX_HAND_CONTACTS, contact_summary};
 pub use plant::{Actuation, AttachmentError};
 pub use scenario::Scenario;
-pub use sim::{BodyId, BodyInfo, BodyKind, ObjectJoint, Sim};
+pub use sim::{BodyId, BodyInfo, BodyKind, ObjectJoint, OperatorDone, Sim};
 pub use task_plant::SimPlant;

@@ -2,6 +2,7 @@
 
 mod bench;
 mod check;
+mod emulate;
 mod graph;
 mod jacobian;
 mod model;
@@ -9,6 +10,7 @@ mod plot;
 mod replay;
 mod run;
 mod solve;
+mod sweep;
 mod touch;
 
 use std::process::ExitCode;
@@ -29,6 +31,8 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Touch(a) => touch::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Solve(a) => solve::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Plot(a) => plot::run(&a).map(|()| ExitCode::SUCCESS),
+        Command::Emulate(a) => emulate::run(&a).map(|()| ExitCode::SUCCESS),
+        Command::Sweep(a) => sweep::run(&a),
         Command::Replay(a) => replay::run(&a),
     }
 }

@@ -4,6 +4,9 @@
 mod check;
 mod chopsticks;
 mod common;
+mod docs;
+mod hardening;
+mod hardware;
 mod jacobian;
 mod live;
 mod model;
@@ -11,4 +14,5 @@ mod plot;
 mod run;
 mod scissors;
 mod solve;
+mod sweep;
 mod touch;

@@ -2,7 +2,9 @@
 //! files, finalization on drop, plots.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod contacts;
 mod finalize;
+mod fuzz;
 mod info;
 mod plot;
 mod read;

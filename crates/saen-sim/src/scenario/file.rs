@@ -41,16 +41,20 @@
 //! length }`, `cylinder = { radius, length }` (capsules and cylinders along
 //! the part's z; a capsule's length is its cylindrical part), each with an
 //! optional `pose`. Scissors keys (all optional): `blade_length`,
-//! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_offset`, `ring_rod`,
+//! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_b_radius`, `ring_b_width`, `ring_offset`, `ring_rod`,
 //! `half_mass`, `angle_limits`, `initial_angle`, `edge_offset`,
 //! `pivot_damping`. `action = "fit"` (scissors onto the hand): `object`,
 //! `ring_a`, `ring_b` (locations), `blades_toward` (world, default
-//! `[1, 0, 0]`), `ring_damping` (N·m·s/rad, default 0.01), `ring_inset` (m below the
-//! surface, default 0). `action = "attach"` (a ball joint): `object`,
+//! `[1, 0, 0]`), `hold` (s the operator holds them still before letting go,
+//! default 0.5), `ring_inset` (m below the surface, default 0), `ring_b_inset`
+//! (ring `b`'s, default `ring_inset`; negative: outside the surface, e.g. between
+//! two fingers in one ring). `action = "attach"` (a ball joint): `object`,
 //! `point` (object frame, default origin), `link` (robot link), `damping`
 //! (N·m·s/rad, default 0), `hinge = [x, y, z]` (world axis: a hinge
 //! instead of a ball joint), `weld = true` (no free axis). Paper: `width`, `height`, `plane_tolerance`,
 //! `resolution`, `scissors`. Sponge: `size`, `mass`, `stiffness_scale`.
+//! `[sweep]` (ranges for `saen sweep`) is described in `sweep.rs`,
+//! `[[outcomes]]` (success thresholds) in `outcomes.rs`.
 
 use std::path::Path;
 
@@ -73,6 +77,8 @@ pub const SCENARIO_KEYS: &[&str] = &[
     "objects",
     "operator",
     "metrics",
+    "sweep",
+    "outcomes",
 ];
 
 fn pose(v: Option<Value<'_>>) -> Option<IsometryMatrix3<f64>> {
@@ -174,12 +180,15 @@ fn opt(t: &TableReader<'_>, key: &'static str, default: f64) -> f64 {
 fn scissors(t: &TableReader<'_>) -> ScissorsSpec {
     let d = ScissorsSpec::default();
     let limits = t.get("angle_limits").and_then(|v| v.numbers::<2>());
+    let ring_radius = opt(t, "ring_radius", d.ring_radius);
     ScissorsSpec {
         blade_length: opt(t, "blade_length", d.blade_length),
         blade_width: opt(t, "blade_width", d.blade_width),
         thickness: opt(t, "thickness", d.thickness),
         handle_length: opt(t, "handle_length", d.handle_length),
-        ring_radius: opt(t, "ring_radius", d.ring_radius),
+        ring_radius,
+        ring_b_radius: opt(t, "ring_b_radius", ring_radius),
+        ring_b_width: opt(t, "ring_b_width", opt(t, "ring_b_radius", ring_radius)),
         ring_offset: opt(t, "ring_offset", d.ring_offset),
         ring_rod: opt(t, "ring_rod", d.ring_rod),
         half_mass: opt(t, "half_mass", d.half_mass),
@@ -308,21 +317,22 @@ fn operator_step(t: &TableReader<'_>) -> Option<OperatorStep> {
             let toward = t
                 .get("blades_toward")
                 .map_or(Some(Vector3::x()), |v| v.vec3());
-            let ring_damping = t
-                .get("ring_damping")
-                .and_then(|v| v.non_negative())
-                .unwrap_or(0.01);
+            let hold = t.get("hold").and_then(|v| v.non_negative()).unwrap_or(0.5);
             let ring_inset = t
                 .get("ring_inset")
                 .and_then(|v| v.non_negative())
                 .unwrap_or(0.0);
+            let ring_b_inset = t
+                .get("ring_b_inset")
+                .and_then(|v| v.f64())
+                .unwrap_or(ring_inset);
             Some(Action::Fit {
                 object: object?.to_string(),
                 ring_a: ring_a?.to_string(),
                 ring_b: ring_b?.to_string(),
                 blades_toward: toward?,
-                ring_damping,
-                ring_inset,
+                hold,
+                ring_inset: [ring_inset, ring_b_inset],
             })
         }
         Some("attach") => {
@@ -438,6 +448,25 @@ fn read(root: &TableReader<'_>) -> Option<Scenario> {
         .iter()
         .map(super::metrics::metric)
         .collect();
+    // `[sweep]` and `[[outcomes]]` name materials, objects, operator
+    // subjects and metrics: read them against what did parse, so that their
+    // problems are reported together with the others.
+    let known = Scenario {
+        materials: materials.iter().flatten().cloned().collect(),
+        objects: objects.iter().flatten().cloned().collect(),
+        operator: operator.iter().flatten().cloned().collect(),
+        metrics: metrics.iter().flatten().cloned().collect(),
+        ..Scenario::default()
+    };
+    let sweep = match root.get("sweep").and_then(|v| v.table()) {
+        Some(t) => super::sweep::sweep(&t, &known),
+        None => Some(super::SweepSpec::default()),
+    };
+    let outcomes: Vec<Option<super::OutcomeSpec>> = root
+        .tables("outcomes")
+        .iter()
+        .map(|t| super::outcomes::outcome(t, &known.metrics))
+        .collect();
     Some(Scenario {
         name,
         robot: robot?,
@@ -446,6 +475,8 @@ fn read(root: &TableReader<'_>) -> Option<Scenario> {
         objects: objects.into_iter().collect::<Option<_>>()?,
         operator: operator.into_iter().collect::<Option<_>>()?,
         metrics: metrics.into_iter().collect::<Option<_>>()?,
+        sweep: sweep?,
+        outcomes: outcomes.into_iter().collect::<Option<_>>()?,
     })
 }
 
@@ -489,7 +520,7 @@ impl Scenario {
 
     /// Reads a scenario file.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        let text = saen_model::config::read_text(path).map_err(|source| ScenarioError::Io {
             path: path.to_path_buf(),
             source,
         })?;

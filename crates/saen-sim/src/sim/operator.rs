@@ -35,6 +35,16 @@ impl Sim {
         }
     }
 
+    /// The operator's steps carried out so far, in order.
+    pub fn operator_log(&self) -> &[super::OperatorDone] {
+        &self.operator_log
+    }
+
+    /// Step `i` of the operator's script.
+    pub fn operator_step(&self, i: usize) -> Option<&crate::scenario::OperatorStep> {
+        self.operator.get(i).map(|p| &p.step)
+    }
+
     pub(crate) fn run_operator(&mut self) -> Result<(), SimError> {
         let t = self.time();
         for i in 0..self.operator.len() {
@@ -48,6 +58,8 @@ impl Sim {
             };
             if due {
                 self.operator[i].done = true;
+                // Each step fires once, so the log never outgrows its capacity.
+                self.operator_log.push(super::OperatorDone { t, step: i });
                 let action = self.operator[i].step.action.clone();
                 self.perform(&action)?;
             }
@@ -83,14 +95,9 @@ impl Sim {
                 ring_a,
                 ring_b,
                 blades_toward,
-                ring_damping,
+                hold,
                 ring_inset,
-            } => self.fit_scissors(
-                object,
-                [ring_a, ring_b],
-                blades_toward,
-                [*ring_damping, *ring_inset],
-            )?,
+            } => self.fit_scissors(object, [ring_a, ring_b], blades_toward, *hold, *ring_inset)?,
             Action::Attach {
                 object,
                 point,
@@ -109,7 +116,7 @@ impl Sim {
 
     /// Moves object `i` to its hold pose; `teleport` sets the pose at once
     /// (and zeroes velocities), otherwise it is the next kinematic target.
-    fn place(&mut self, i: usize, teleport: bool) -> Result<(), SimError> {
+    pub(crate) fn place(&mut self, i: usize, teleport: bool) -> Result<(), SimError> {
         let Some(hold) = self.objects[i].hold.clone() else {
             return Ok(());
         };

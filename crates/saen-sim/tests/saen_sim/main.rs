@@ -12,3 +12,5 @@ mod plant;
 mod press;
 mod scenario;
 mod support;
+mod sweep;
+mod touch;

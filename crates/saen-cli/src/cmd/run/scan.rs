@@ -2,8 +2,9 @@
 //!
 //! Asking the simulated sensor for a scan advances its clock, so the recorder must not ask
 //! on its own (it would take scans before the plant has handed the sensor the cycle's
-//! contacts, and change what the runner feels). Instead the runner's plant is wrapped for
-//! its step, and the scan it reads is copied here (into a reused buffer).
+//! contacts, and change what the runner feels). Instead the session runs on the plant wrapped
+//! in a [`SeenScan`], and the scan the runner reads is copied here (into a reused buffer);
+//! observers find it in [`SeenScan::seen`] after the cycle.
 
 use saen_task::plant::{Actuation, Plant, PlantError};
 use saen_touch::Scan;
@@ -20,12 +21,21 @@ pub struct Seen {
 }
 
 /// A plant that copies every new scan the runner reads into a [`Seen`].
-pub struct SeenScan<'a> {
-    pub plant: &'a mut dyn Plant,
-    pub seen: &'a mut Seen,
+pub struct SeenScan<P> {
+    pub plant: P,
+    pub seen: Seen,
 }
 
-impl Plant for SeenScan<'_> {
+impl<P> SeenScan<P> {
+    pub fn new(plant: P) -> Self {
+        Self {
+            plant,
+            seen: Seen::default(),
+        }
+    }
+}
+
+impl<P: Plant> Plant for SeenScan<P> {
     fn actuation(&self) -> &[Actuation] {
         self.plant.actuation()
     }
