@@ -22,7 +22,10 @@ fn main() {
     let names: Vec<String> = m.dof_names().map(str::to_string).collect();
     let idx = |n: &str| names.iter().position(|x| x == n).unwrap();
     let mut q = vec![0.0; m.dof()];
-    let arm_t = args.first().copied().unwrap_or(-1.5708);
+    let arm_t = args
+        .first()
+        .copied()
+        .unwrap_or(-std::f64::consts::FRAC_PI_2);
     let d_up = args.get(1).copied().unwrap_or(0.06);
     let mcp = args.get(2).copied().unwrap_or(1.2);
     let pip = args.get(3).copied().unwrap_or(0.3);
