@@ -4,7 +4,7 @@
 //! Every ```toml block must follow a marker line (an HTML comment, not shown
 //! when the Markdown is rendered) saying what it is:
 //!
-//! `<!-- saen-example kind=<task|scenario|touch-settings|hand> [file=<path>] [ends=<State>] [until=<s>] [into=<path>] [why="…"] -->`
+//! `<!-- saen-example kind=<task|scenario|touch-settings|hand|hardware> [file=<path>] [ends=<State>] [until=<s>] [into=<path>] [why="…"] -->`
 //!
 //! * `file=`: the block is that file, byte for byte (repository-relative);
 //!   it is checked and run from there, so its relative paths resolve.
@@ -13,6 +13,9 @@
 //!   with `why="…"`, and that sentence must appear in the document's text.
 //! * `kind=hand into=<hand.toml>`: the block is a fragment; it replaces the
 //!   same key's array in that hand description, which must then check.
+//! * `kind=hardware into=<hardware file>`: the block is a fragment; its text
+//!   before the first `[[servo]]` replaces that file's, each of its servos
+//!   replaces the file's servo of the same `dof`, and the result must load.
 //! * `kind=output of=<task file>` on a ```text block: the transitions the
 //!   run prints (States and events exactly, times within 0.05 s).
 //! * `kind=shell` on a ```sh block: every line runs and exits 0, in a
@@ -204,6 +207,38 @@ fn check_hand_fragment(b: &Block, m: &HashMap<String, String>, dir: &Path, where
     assert_eq!(out.code, 0, "{where_}: {}{}", out.stdout, out.stderr);
 }
 
+/// The `dof = "…"` of one `[[servo]]` entry.
+fn servo_dof(entry: &str) -> Option<&str> {
+    let line = entry.lines().find(|l| l.trim_start().starts_with("dof"))?;
+    line.split('"').nth(1)
+}
+
+/// The hardware fragment's head replaces the file's (up to its first
+/// `[[servo]]` line), and each fragment servo the file's servo of the same DOF.
+fn check_hardware_fragment(b: &Block, m: &HashMap<String, String>, dir: &Path, where_: &str) {
+    let into = rel(m.get("into").expect("kind=hardware needs into="));
+    let base = std::fs::read_to_string(&into).unwrap();
+    let (_, base_servos) = base.split_once("\n[[servo]]").expect("servos in the file");
+    let (head, servos) = b.text.split_once("\n[[servo]]").unwrap_or((&b.text, ""));
+    let mut entries: Vec<String> = base_servos
+        .split("\n[[servo]]")
+        .map(str::to_string)
+        .collect();
+    for servo in servos.split("\n[[servo]]").filter(|s| !s.trim().is_empty()) {
+        let dof = servo_dof(servo).expect("a servo with dof");
+        let at = entries
+            .iter()
+            .position(|e| servo_dof(e) == Some(dof))
+            .unwrap_or_else(|| panic!("{where_}: no servo for `{dof}` in {}", into.display()));
+        entries[at] = format!("{}\n", servo.trim_end());
+    }
+    let spliced = format!("{head}\n[[servo]]{}", entries.join("\n[[servo]]"));
+    let p = temp_file(dir, &format!("fragment-{}.toml", b.line), &spliced);
+    if let Err(e) = saen_dynamixel::HardwareConfig::load(&p) {
+        panic!("{where_}: {e}");
+    }
+}
+
 fn check_file_kind(b: &Block, m: &HashMap<String, String>, dir: &Path, where_: &str) {
     let name = match m["kind"].as_str() {
         "scenario" => format!("block-{}.scenario.toml", b.line),
@@ -245,6 +280,7 @@ fn issue_16_every_toml_example_in_the_docs_checks_and_runs_as_the_text_says() {
             "task" => check_task(&b, m, dir.path(), &where_),
             "output" => check_output(&b, m, &where_),
             "hand" => check_hand_fragment(&b, m, dir.path(), &where_),
+            "hardware" => check_hardware_fragment(&b, m, dir.path(), &where_),
             "scenario" | "touch-settings" => check_file_kind(&b, m, dir.path(), &where_),
             "shell" => continue, // the tour test below
             other => panic!("{where_}: unknown kind `{other}`"),
@@ -252,7 +288,14 @@ fn issue_16_every_toml_example_in_the_docs_checks_and_runs_as_the_text_says() {
         *seen.entry(kind).or_default() += 1;
     }
     // The examples this test was written for are still found.
-    for kind in ["task", "output", "hand", "scenario", "touch-settings"] {
+    for kind in [
+        "task",
+        "output",
+        "hand",
+        "scenario",
+        "touch-settings",
+        "hardware",
+    ] {
         assert!(
             seen.contains_key(kind),
             "no `{kind}` example found: {seen:?}"
