@@ -45,14 +45,21 @@ impl Recording {
         runner: &Runner,
     ) -> Result<Self, RecordError> {
         let rec = RunRecorder::create(path, info, config)?;
-        Ok(Self {
+        Ok(Self::new(rec, runner))
+    }
+
+    /// Records to a recorder the caller opened: a file, a file with a
+    /// [`MessageTap`](saen_record::MessageTap) (a live stream), or a stream alone
+    /// ([`RunRecorder::stream`]).
+    pub fn new(rec: RunRecorder, runner: &Runner) -> Self {
+        Self {
             rec: Some(rec),
             watched: Watched::new(runner),
             written: 0,
             points: Vec::new(),
             forces: Vec::new(),
             summary: None,
-        })
+        }
     }
 
     /// The recorder, for plant-specific channels (`None` once finished).

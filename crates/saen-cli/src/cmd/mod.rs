@@ -7,6 +7,7 @@ mod graph;
 mod jacobian;
 mod model;
 mod plot;
+mod replay;
 mod run;
 mod solve;
 mod sweep;
@@ -32,5 +33,6 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Plot(a) => plot::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Emulate(a) => emulate::run(&a).map(|()| ExitCode::SUCCESS),
         Command::Sweep(a) => sweep::run(&a),
+        Command::Replay(a) => replay::run(&a),
     }
 }

@@ -8,6 +8,7 @@ mod docs;
 mod hardening;
 mod hardware;
 mod jacobian;
+mod live;
 mod model;
 mod plot;
 mod run;

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use miette::{Result, miette};
 use saen_dynamixel::{DynamixelPlant, HardwareConfig};
-use saen_record::{RecordConfig, RunInfo};
+use saen_record::RunInfo;
 use saen_session::{
     CycleView, Observer, ObserverError, Pacing, Progress, Recording, SessionEnd, run_session,
 };
@@ -69,6 +69,7 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
         ));
     }
     let record_path = record_path(args)?;
+    let live = super::live::start(args.live, &task)?;
     let servos = hw.servos.len();
     let mut plant = DynamixelPlant::open(hw, args.port.as_deref()).map_err(|e| miette!("{e}"))?;
     eprintln!("saen: {servos} servos answered and hold their present pose; torque on");
@@ -80,13 +81,7 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
             return Err(miette!("{e} (exit: {how})"));
         }
     };
-    let recording = match &record_path {
-        Some(p) => Some(
-            Recording::create(p, &info, RecordConfig::default(), &runner)
-                .map_err(|e| miette!("run record: {e}"))?,
-        ),
-        None => None,
-    };
+    let recording = super::live::recording(record_path.as_deref(), live.as_ref(), &info, &runner)?;
     let mut observer = HardwareObserver { recording };
     let mut progress = Progress::new(&runner, args.until, args.quiet);
     let observers: &mut [&mut dyn Observer<DynamixelPlant>] = &mut [&mut progress, &mut observer];
@@ -108,6 +103,11 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
         eprintln!("error: safe hold: {trip}");
     }
     eprintln!("saen: exit: {how}");
-    let summary = observer.recording.as_ref().and_then(Recording::summary);
+    super::live::finish(live);
+    let summary = observer
+        .recording
+        .as_ref()
+        .and_then(Recording::summary)
+        .filter(|_| record_path.is_some());
     finish(args, &end, summary, record_path.as_deref())
 }

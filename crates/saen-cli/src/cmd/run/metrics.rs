@@ -1,10 +1,13 @@
 //! What `saen run` adds on the simulator: the scenario's task metrics (cut length …) and the
-//! scenario bodies, in the record and the summary — a session [`Observer`] of [`SimPlant`].
+//! scenario bodies, in the record and the summary, and the scans the runner read on
+//! `/saen/skin` — a session [`Observer`] of [`SimPlant`] (wrapped in a [`SeenScan`]).
 
 use saen_record::{BodyPose, ContactSample, ObjectJoint, OperatorEvent, RecordConfig};
 use saen_session::{CycleView, Observer, ObserverError, Plant, Recording, SessionEnd};
 use saen_sim::sweep::{OutcomeJudge, Outcomes};
 use saen_sim::{Sim, SimPlant};
+
+use super::scan::{Seen, SeenScan};
 
 const WHO: &str = "run record";
 
@@ -55,6 +58,8 @@ pub struct SimObserver {
     judge: OutcomeJudge,
     /// The verdicts, once the session has ended.
     pub outcomes: Option<Outcomes>,
+    /// The last scan written to `/saen/skin`.
+    last_scan: Option<u64>,
 }
 
 impl SimObserver {
@@ -66,7 +71,20 @@ impl SimObserver {
             operator_written: 0,
             judge,
             outcomes: None,
+            last_scan: None,
         }
+    }
+
+    /// `/saen/skin`: the scan the runner read this cycle, when it is a new one.
+    fn skin(&mut self, t: f64, seen: &Seen) -> Result<(), saen_record::RecordError> {
+        let Some(seq) = seen.seq.filter(|s| self.last_scan != Some(*s)) else {
+            return Ok(());
+        };
+        let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) else {
+            return Ok(());
+        };
+        self.last_scan = Some(seq);
+        rec.skin(t, seq, seen.stamp, &seen.pressure)
     }
 
     /// `/saen/contacts` (every contact on the hand, base frame) and `/saen/operator`.
@@ -135,22 +153,24 @@ impl SimObserver {
     }
 }
 
-impl Observer<SimPlant> for SimObserver {
-    fn cycle(&mut self, c: &CycleView<'_, SimPlant>) -> Result<(), ObserverError> {
+impl Observer<SeenScan<SimPlant>> for SimObserver {
+    fn cycle(&mut self, c: &CycleView<'_, SeenScan<SimPlant>>) -> Result<(), ObserverError> {
         let err = |e| ObserverError::new(WHO, e);
-        let sim = c.plant.sim();
+        let (plant, seen) = (&c.plant.plant, &c.plant.seen);
+        let sim = plant.sim();
         if c.k % self.objects_every == 1 || self.objects_every == 1 {
             self.objects(c.runner.time(), sim).map_err(err)?;
         }
         if let Some(rec) = self.recording.as_mut() {
             rec.record_cycle(c.runner).map_err(err)?;
         }
-        self.contacts_and_operator(c.runner.time(), c.plant)
+        self.skin(c.runner.time(), seen).map_err(err)?;
+        self.contacts_and_operator(c.runner.time(), plant)
             .map_err(err)?;
-        self.judge.observe(c.plant.time(), &sim.metrics());
+        self.judge.observe(plant.time(), &sim.metrics());
         let mut rec = self.recording.as_mut().and_then(Recording::recorder_mut);
         self.metrics
-            .update(c.plant.time(), sim, |t, n, v| match rec.as_mut() {
+            .update(plant.time(), sim, |t, n, v| match rec.as_mut() {
                 Some(r) => r.metric(t, n, v),
                 None => Ok(()),
             })

@@ -3,14 +3,16 @@
 //! itself is `saen_session::run_session`; this module loads files and wires observers.
 
 mod hardware;
+mod live;
 mod metrics;
+mod scan;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use miette::{IntoDiagnostic, Result, miette};
 use saen_model::config::Diagnostics;
-use saen_record::{RecordConfig, RunInfo};
+use saen_record::RunInfo;
 use saen_session::{
     Observer, Pacing, Progress, Recording, SessionEnd, SessionOptions, StopFlag, run_session,
 };
@@ -23,6 +25,7 @@ use saen_touch::SensorConfig;
 
 use crate::args::RunArgs;
 use metrics::SimObserver;
+use scan::SeenScan;
 
 fn load_task_file(args: &RunArgs) -> Result<saen_task::Task> {
     let loaded = match load_task(&args.task) {
@@ -87,20 +90,18 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     let scenario = super::sweep::variant_for_run(scenario, args.variant, args.seed);
     let judge = OutcomeJudge::new(&scenario).map_err(|e| miette!("{e}"))?;
     let sim = Sim::new(&task.robot, &scenario, SimConfig::default()).map_err(|e| miette!("{e}"))?;
-    let mut plant = SimPlant::new(sim, &SensorConfig::default()).map_err(|e| miette!("{e}"))?;
+    let plant = SimPlant::new(sim, &SensorConfig::default()).map_err(|e| miette!("{e}"))?;
+    // The session runs on the plant wrapped so that the scan the runner reads is kept for
+    // `/saen/skin` (asking the sensor again would advance its clock).
+    let mut plant = SeenScan::new(plant);
     let record_path = record_path(args)?;
     let mut info = RunInfo::from_task(&task);
-    info.base_in_world = plant.sim().base_pose();
+    info.base_in_world = plant.plant.sim().base_pose();
     info.scenario = Some(scenario.name.clone());
+    let live = live::start(args.live, &task)?;
     let mut runner =
         Runner::new(task, &mut plant, &RunnerOptions::default()).map_err(|e| miette!("{e}"))?;
-    let recording = match &record_path {
-        Some(p) => Some(
-            Recording::create(p, &info, RecordConfig::default(), &runner)
-                .map_err(|e| miette!("run record: {e}"))?,
-        ),
-        None => None,
-    };
+    let recording = live::recording(record_path.as_deref(), live.as_ref(), &info, &runner)?;
     let mut sim_observer = SimObserver::new(recording, judge);
     let mut progress = Progress::new(&runner, args.until, args.quiet);
     let pacing = if args.realtime {
@@ -108,7 +109,8 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     } else {
         Pacing::AsFastAsPossible
     };
-    let observers: &mut [&mut dyn Observer<SimPlant>] = &mut [&mut progress, &mut sim_observer];
+    let observers: &mut [&mut dyn Observer<SeenScan<SimPlant>>] =
+        &mut [&mut progress, &mut sim_observer];
     let end = run_session(
         &mut runner,
         &mut plant,
@@ -122,7 +124,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             &runner,
             &end,
             &sim_observer.metrics.last,
-            &saen_sim::contact_summary(&plant),
+            &saen_sim::contact_summary(&plant.plant),
             "simulated"
         )
     );
@@ -133,7 +135,12 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     {
         print!("{outcomes}");
     }
-    let summary = sim_observer.recording.as_ref().and_then(Recording::summary);
+    live::finish(live);
+    let summary = sim_observer
+        .recording
+        .as_ref()
+        .and_then(Recording::summary)
+        .filter(|_| record_path.is_some());
     finish(args, &end, summary, record_path.as_deref())
 }
 
