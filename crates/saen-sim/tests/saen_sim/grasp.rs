@@ -16,7 +16,7 @@ use saen_model::{Kinematics, Location, Robot};
 /// The forefinger pad of the pinch.
 pub const FINGER_PAD: &str = "index.distal.front";
 /// The thumb pad of the pinch.
-pub const THUMB_PAD: &str = "thumb.tip";
+pub const THUMB_PAD: &str = "thumb.distal.front";
 
 /// The DOFs the pinch search moves.
 pub const PINCH_DOFS: [&str; 7] = [
