@@ -307,6 +307,38 @@ pub struct Solved {
     pub warnings: Vec<String>,
 }
 
+impl Solved {
+    /// The answer as `saen solve --json` writes it (and `saen.solve` returns it):
+    /// `dof_names`, `qdot`, `E`, `rank`, `active`, `method`, `points` (`at`,
+    /// `share`, `contribution`, `residual`), `saturated`, `conflict`, `warnings`.
+    pub fn to_json(&self, dof_names: &[&str]) -> serde_json::Value {
+        use serde_json::json;
+        let at_json = |at: &At| match at {
+            At::Location(n) => json!(n),
+            At::Body { link, point, .. } => json!({"link": link, "point": point}),
+        };
+        let points: Vec<serde_json::Value> = self
+            .points
+            .iter()
+            .map(|(at, e)| {
+                json!({"at": at_json(at), "share": e.share, "contribution": e.contribution, "residual": e.residual})
+            })
+            .collect();
+        json!({
+            "dof_names": dof_names,
+            "qdot": self.qdot,
+            "E": self.error,
+            "rank": self.rank,
+            "active": self.active,
+            "method": self.method,
+            "points": points,
+            "saturated": self.saturated,
+            "conflict": self.conflict.map(|p| json!({"worst_point": p})),
+            "warnings": self.warnings,
+        })
+    }
+}
+
 fn config(o: &Options) -> Result<ControlConfig, RequestError> {
     let mut c = ControlConfig::default();
     for (name, v) in [

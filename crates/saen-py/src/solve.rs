@@ -2,41 +2,10 @@
 //! the same fields (and numbers) as `saen solve --json`.
 
 use pyo3::prelude::*;
-use saen_control::request::{At, Request, Solved, solve};
-use serde_json::{Value, json};
+use saen_control::request::{Request, solve};
 
 use crate::error::saen_err;
 use crate::model::Model;
-
-fn at_json(at: &At) -> Value {
-    match at {
-        At::Location(n) => json!(n),
-        At::Body { link, point, .. } => json!({"link": link, "point": point}),
-    }
-}
-
-/// The answer, field for field as `saen solve --json` writes it.
-fn to_json(s: &Solved, names: &[&str]) -> Value {
-    let points: Vec<Value> = s
-        .points
-        .iter()
-        .map(|(at, e)| {
-            json!({"at": at_json(at), "share": e.share, "contribution": e.contribution, "residual": e.residual})
-        })
-        .collect();
-    json!({
-        "dof_names": names,
-        "qdot": s.qdot,
-        "E": s.error,
-        "rank": s.rank,
-        "active": s.active,
-        "method": s.method,
-        "points": points,
-        "saturated": s.saturated,
-        "conflict": s.conflict.map(|p| json!({"worst_point": p})),
-        "warnings": s.warnings,
-    })
-}
 
 /// Solves a request given as JSON text (the `saen solve` request format);
 /// returns the answer as a dict. `saen.solve` builds the request from
@@ -52,7 +21,7 @@ pub fn solve_request<'py>(
     let robot = &model.robot;
     let solved = py.detach(|| solve(robot, &req)).map_err(saen_err)?;
     let names: Vec<&str> = robot.model.dof_names().collect();
-    let text = serde_json::to_string(&to_json(&solved, &names)).map_err(saen_err)?;
+    let text = serde_json::to_string(&solved.to_json(&names)).map_err(saen_err)?;
     // Through Python's json: serde_json writes shortest round-trip floats,
     // so the dict holds exactly the numbers the CLI prints.
     py.import("json")?.call_method1("loads", (text,))

@@ -3,8 +3,7 @@
 use std::fmt::Write as _;
 
 use miette::{IntoDiagnostic, Result, miette};
-use saen_control::request::{At, Request, Solved, solve};
-use serde_json::{Value, json};
+use saen_control::request::{Request, Solved, solve};
 
 use crate::args::SolveArgs;
 use crate::parse;
@@ -29,42 +28,11 @@ pub fn run(args: &SolveArgs) -> Result<()> {
     let s = solve(&robot, &req).map_err(|e| miette!("{path}: {e}"))?;
     let names: Vec<&str> = robot.model.dof_names().collect();
     if args.json {
-        parse::print_json(&to_json(&s, &names))
+        parse::print_json(&s.to_json(&names))
     } else {
         print!("{}", to_text(&s, &names));
         Ok(())
     }
-}
-
-fn at_json(at: &At) -> Value {
-    match at {
-        At::Location(n) => json!(n),
-        At::Body { link, point, .. } => json!({"link": link, "point": point}),
-    }
-}
-
-/// The JSON answer: `qdot`, `E`, `rank`, `points` (`at`, `share`,
-/// `contribution`, `residual`) and diagnostics.
-pub fn to_json(s: &Solved, names: &[&str]) -> Value {
-    let points: Vec<Value> = s
-        .points
-        .iter()
-        .map(|(at, e)| {
-            json!({"at": at_json(at), "share": e.share, "contribution": e.contribution, "residual": e.residual})
-        })
-        .collect();
-    json!({
-        "dof_names": names,
-        "qdot": s.qdot,
-        "E": s.error,
-        "rank": s.rank,
-        "active": s.active,
-        "method": s.method,
-        "points": points,
-        "saturated": s.saturated,
-        "conflict": s.conflict.map(|p| json!({"worst_point": p})),
-        "warnings": s.warnings,
-    })
 }
 
 fn to_text(s: &Solved, names: &[&str]) -> String {

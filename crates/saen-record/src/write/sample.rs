@@ -84,6 +84,19 @@ pub struct BodyPose<'a> {
     pub orientation: [f64; 4],
 }
 
+impl<'a> BodyPose<'a> {
+    /// Body `name` at world pose `pose`.
+    pub fn from_isometry(name: &'a str, pose: &nalgebra::IsometryMatrix3<f64>) -> Self {
+        let q = nalgebra::UnitQuaternion::from_rotation_matrix(&pose.rotation);
+        let p = pose.translation.vector;
+        Self {
+            name,
+            position: [p.x, p.y, p.z],
+            orientation: [q.w, q.i, q.j, q.k],
+        }
+    }
+}
+
 /// A scenario joint's angle (e.g. `scissors/pivot`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ObjectJoint<'a> {

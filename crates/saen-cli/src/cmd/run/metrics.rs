@@ -131,15 +131,7 @@ impl SimObserver {
         let poses = sim.object_poses();
         let bodies: Vec<BodyPose<'_>> = poses
             .iter()
-            .map(|(name, iso)| {
-                let q = nalgebra::UnitQuaternion::from_rotation_matrix(&iso.rotation);
-                let p = iso.translation.vector;
-                BodyPose {
-                    name,
-                    position: [p.x, p.y, p.z],
-                    orientation: [q.w, q.i, q.j, q.k],
-                }
-            })
+            .map(|(name, iso)| BodyPose::from_isometry(name, iso))
             .collect();
         let joints = sim.object_joints();
         let joints: Vec<ObjectJoint<'_>> = joints
