@@ -188,4 +188,16 @@ fn issue_10_scissors_40_s_by_contact() {
     assert!(!start.is_empty());
     eprintln!("scissors by contact: {strokes} strokes, cut {cut:.4} m, farthest {farthest:.4} m");
     assert!(farthest < 0.08, "a scissors body went {farthest:.3} m");
+    // The scenario's `drift` metrics say the same (they judge the outcome).
+    let drift = rec
+        .metrics
+        .iter()
+        .filter(|m| m.name.starts_with("scissors_") && m.name.ends_with("_drift_m"))
+        .map(|m| m.value)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    assert!(
+        (drift - farthest).abs() < 3e-3,
+        "drift metric {drift:.4} m, measured {farthest:.4} m"
+    );
 }

@@ -41,6 +41,16 @@ pub enum MetricKind {
         /// Joint name, `<object>/<joint>`.
         joint: String,
     },
+    /// How far a body point has moved, in the frame of another body (a
+    /// robot link such as `palm`), since the operator let go of its object
+    /// (m): "never dropped" as a number. No value until the operator lets
+    /// go; for an object the operator never holds, measured from the start.
+    Drift {
+        /// The point that moves.
+        at: BodyPointSpec,
+        /// The body whose frame it is measured in.
+        frame: String,
+    },
     /// 1 when a body is in contact (non-zero force) with every body listed, else 0.
     Touching {
         /// The body.
@@ -84,6 +94,20 @@ pub(crate) fn metric(t: &TableReader<'_>) -> Option<MetricSpec> {
             let b = body_point(t.require("b").and_then(|v| v.table()));
             MetricKind::Distance { a: a?, b: b? }
         }
+        "drift" => {
+            let body = t.require("body").and_then(|v| v.str());
+            let point = t
+                .get("point")
+                .map_or(Some(nalgebra::Vector3::zeros()), |v| v.vec3());
+            let frame = t.require("frame").and_then(|v| v.str());
+            MetricKind::Drift {
+                at: BodyPointSpec {
+                    body: body?.to_string(),
+                    point: Point3::from(point?),
+                },
+                frame: frame?.to_string(),
+            }
+        }
         "lifted" => MetricKind::Lifted {
             body: t.require("body")?.str()?.to_string(),
             height: t.require("height")?.non_negative()?,
@@ -107,7 +131,7 @@ pub(crate) fn metric(t: &TableReader<'_>) -> Option<MetricSpec> {
         other => {
             kind_v.error_with_help(
                 format!("unknown metric kind `{other}`"),
-                "kinds are cut_length, distance, joint_angle, lifted, touching",
+                "kinds are cut_length, distance, drift, joint_angle, lifted, touching",
             );
             t.entries();
             return None;

@@ -123,6 +123,11 @@ impl Action {
             Action::Press { location, .. } => location,
         }
     }
+
+    /// Whether it holds `object` and later lets go of it (`place`, `fit`).
+    pub fn holds(&self, object: &str) -> bool {
+        matches!(self, Action::Place { .. } | Action::Fit { .. }) && self.target() == object
+    }
 }
 
 /// The joint an `attach` step makes.

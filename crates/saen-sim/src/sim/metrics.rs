@@ -7,6 +7,13 @@ use super::Sim;
 use crate::scenario::{MetricKind, MetricSpec};
 use crate::{BodyId, SimError};
 
+/// The frame a drift is measured in: a scenario body or a robot link.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Frame {
+    Body(BodyId),
+    Link(saen_model::LinkId),
+}
+
 /// A metric with its names resolved to bodies.
 #[derive(Debug, Clone)]
 pub(crate) enum MetricState {
@@ -26,13 +33,55 @@ pub(crate) enum MetricState {
         body: RigidBodyHandle,
         with: Vec<RigidBodyHandle>,
     },
+    /// `reference`: the point in `frame`'s frame when the operator let go
+    /// of `object` (set by [`Sim::note_released`]).
+    Drift {
+        at: (BodyId, Point3<f64>),
+        frame: Frame,
+        object: Option<usize>,
+        reference: Option<Point3<f64>>,
+    },
     /// Index into `Sim::objects` of the object whose pivot it is.
     JointAngle {
         object: usize,
     },
 }
 
+impl MetricState {
+    /// A drift metric's point in its frame body's frame now.
+    fn in_frame(&self, sim: &Sim) -> Option<Point3<f64>> {
+        let Self::Drift { at, frame, .. } = self else {
+            return None;
+        };
+        let pf = match frame {
+            Frame::Body(b) => sim.body_pose(*b)?,
+            Frame::Link(l) => sim.link_world(*l)?,
+        };
+        let pa = sim.body_pose(at.0)?;
+        Some(pf.inverse_transform_point(&(pa * at.1)))
+    }
+
+    fn take_reference(&mut self, sim: &Sim) {
+        let now = self.in_frame(sim);
+        if let Self::Drift { reference, .. } = self {
+            *reference = now;
+        }
+    }
+}
+
 impl Sim {
+    /// The operator let go of object `i`: drift metrics of its bodies start
+    /// measuring from here.
+    pub(crate) fn note_released(&mut self, i: usize) {
+        let mut metrics = std::mem::take(&mut self.metrics);
+        for (_, m) in &mut metrics {
+            if matches!(m, MetricState::Drift { object: Some(o), .. } if *o == i) {
+                m.take_reference(self);
+            }
+        }
+        self.metrics = metrics;
+    }
+
     fn metric_body(&self, name: &str) -> Result<BodyId, SimError> {
         self.body_id(name).ok_or_else(|| SimError::Unknown {
             kind: "body",
@@ -66,6 +115,35 @@ impl Sim {
                     a: (self.metric_body(&a.body)?, a.point),
                     b: (self.metric_body(&b.body)?, b.point),
                 },
+                MetricKind::Drift { at, frame } => {
+                    let body = self.metric_body(&at.body)?;
+                    // A robot link's own frame (`palm`) also where the
+                    // simulator merged it into a parent's body.
+                    let frame = match self.robot().model.link_id(frame) {
+                        Some(l) => Frame::Link(l),
+                        None => Frame::Body(self.metric_body(frame)?),
+                    };
+                    let object = self
+                        .objects
+                        .iter()
+                        .position(|o| o.bodies.iter().any(|(id, _, _)| *id == body));
+                    // Measured from the start unless the operator will hold it.
+                    let held_later = object.is_some_and(|i| {
+                        self.operator
+                            .iter()
+                            .any(|p| p.step.action.holds(&self.objects[i].spec.name))
+                    });
+                    let mut state = MetricState::Drift {
+                        at: (body, at.point),
+                        frame,
+                        object,
+                        reference: None,
+                    };
+                    if !held_later {
+                        state.take_reference(self);
+                    }
+                    state
+                }
                 MetricKind::Lifted { body, height } => {
                     let id = self.metric_body(body)?;
                     let start_z = self.body_pose(id).map_or(0.0, |p| p.translation.vector.z);
@@ -148,6 +226,10 @@ impl Sim {
                             _ => f64::NAN,
                         }
                     }
+                    MetricState::Drift { reference, .. } => match (reference, m.in_frame(self)) {
+                        (Some(r), Some(p)) => (p - r).norm(),
+                        _ => f64::NAN,
+                    },
                     MetricState::Lifted {
                         body,
                         start_z,

@@ -162,6 +162,7 @@ impl Sim {
                         rb.set_body_type(RigidBodyType::Dynamic, true);
                     }
                 }
+                self.note_released(i);
             } else if matches!(hold.at, Placement::AtLocation { .. })
                 || self.objects[i].bodies.is_empty()
             {

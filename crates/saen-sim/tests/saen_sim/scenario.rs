@@ -179,3 +179,86 @@ with = ["table"]
         "{e}"
     );
 }
+
+/// Issue 10: `drift` says how far a body moved in a link's frame since the
+/// operator let go of it ("never dropped" as a metric), and has no value
+/// before; a body nobody holds is measured from the start.
+#[test]
+fn issue_10_drift_metric_starts_when_the_operator_lets_go() {
+    let text = r#"
+name = "drift"
+[robot]
+name = "right-hand"
+base = { position = [0.0, 0.0, 0.5] }
+
+[[environment]]
+name = "table"
+pose = { position = [0.0, 0.6, 0.2] }
+parts = [{ name = "top", box = [0.3, 0.3, 0.04] }]
+
+[[objects]]
+name = "cube"
+kind = "rigid"
+mass = 0.1
+pose = { position = [0.0, 0.6, 0.245] }
+parts = [{ name = "body", box = [0.05, 0.05, 0.05] }]
+
+[[objects]]
+name = "ball"
+kind = "rigid"
+mass = 0.1
+present = false
+pose = { position = [0.3, 0.6, 0.9] }
+parts = [{ name = "body", sphere = 0.02 }]
+
+[[operator]]
+at = 0.1
+action = "place"
+object = "ball"
+pose = { position = [0.3, 0.6, 0.9] }
+hold = 0.2
+
+[[metrics]]
+name = "ball_drift_m"
+kind = "drift"
+body = "ball/body"
+frame = "palm"
+
+[[metrics]]
+name = "cube_drift_m"
+kind = "drift"
+body = "cube/body"
+point = [0.0, 0.0, 0.025]
+frame = "palm"
+"#;
+    let scenario = Scenario::from_toml(&Source::new("d.toml", text)).unwrap();
+    let robot = common::robot("right-hand");
+    let mut sim = Sim::new(&robot, &scenario, SimConfig::default()).unwrap();
+    let value = |sim: &Sim, i: usize| sim.metrics()[i].1;
+    for _ in 0..50 {
+        sim.step(0.005).unwrap();
+    }
+    assert!(value(&sim, 0).is_nan(), "held: no value yet");
+    assert!(value(&sim, 1) < 1e-3, "the cube rests: {}", value(&sim, 1));
+    // Let go at 0.3 s; 0.2 s of free fall later it has dropped g t² / 2.
+    while sim.time() < 0.5 - 1e-9 {
+        sim.step(0.005).unwrap();
+    }
+    let fall = 0.5 * 9.81 * 0.2_f64.powi(2);
+    let d = value(&sim, 0);
+    assert!(
+        (d - fall).abs() < 0.02,
+        "ball drift {d} m, free fall {fall} m"
+    );
+    assert!(value(&sim, 1) < 1e-3);
+
+    let bad = text.replace(
+        "frame = \"palm\"\n\n[[metrics]]",
+        "frame = \"plam\"\n\n[[metrics]]",
+    );
+    let scenario = Scenario::from_toml(&Source::new("d.toml", bad.as_str())).unwrap();
+    let e = Sim::new(&robot, &scenario, SimConfig::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("plam"), "{e}");
+}
