@@ -47,8 +47,8 @@
 //! channel, schemas written here and fully under our control, files any MCAP tool can print
 //! (`mcap cat --json`), a reader that decodes Foxglove and saen channels with the same
 //! serde_json, and no protobuf code generation or `prost` in the build. The price is size,
-//! which zstd chunk compression mostly takes back (about 150 kB per simulated second at the
-//! default decimation).
+//! which zstd chunk compression (level 1) mostly takes back (about 370 kB per simulated second
+//! of the scissors task with its skin and contacts channels, at the default decimation).
 //!
 //! **Non-finite numbers** (a NaN sensor value, an infinite E) are written as JSON `null`, on
 //! every channel; the reader turns them back into NaN. A non-finite joint vector keeps `/tf`

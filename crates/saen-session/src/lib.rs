@@ -28,6 +28,7 @@
 
 #![warn(missing_docs)]
 
+mod cpu;
 mod observer;
 mod progress;
 mod record;

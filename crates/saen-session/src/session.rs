@@ -66,6 +66,9 @@ pub struct SessionEnd {
     pub plant_time: f64,
     /// Wall-clock duration of the loop (s).
     pub wall_s: f64,
+    /// CPU time the loop's thread used (s), where the platform reports it:
+    /// the run's own cost, whatever else the machine was doing.
+    pub cpu_s: Option<f64>,
     /// Cycles run.
     pub cycles: u64,
 }
@@ -95,6 +98,7 @@ pub fn run_session<P: Plant>(
         });
     }
     let wall = Instant::now();
+    let cpu = crate::cpu::thread_cpu_s();
     let mut end = RunEnd::TimeLimit;
     let mut failure = None;
     let mut k: u64 = 0;
@@ -143,6 +147,7 @@ pub fn run_session<P: Plant>(
         failure,
         plant_time: plant.time(),
         wall_s: wall.elapsed().as_secs_f64(),
+        cpu_s: cpu.zip(crate::cpu::thread_cpu_s()).map(|(a, b)| b - a),
         cycles: k,
     };
     let mut first = observer_error;

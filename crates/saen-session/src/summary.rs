@@ -81,9 +81,12 @@ pub fn text(
         (RunEnd::TimeLimit, _) => "time limit".to_string(),
         (RunEnd::Interrupted, _) => "interrupted".to_string(),
     };
+    let cpu = session.cpu_s.map_or(String::new(), |c| {
+        format!(", {c:.2} s CPU ({:.2}x)", sim_s / c.max(1e-9))
+    });
     let _ = writeln!(
         out,
-        "end: {how}; {sim_s:.2} s {plant_time} in {wall_s:.2} s wall ({:.2}x real time)",
+        "end: {how}; {sim_s:.2} s {plant_time} in {wall_s:.2} s wall ({:.2}x real time){cpu}",
         sim_s / wall_s.max(1e-9)
     );
     out

@@ -47,6 +47,9 @@ impl Sink {
             .library(concat!("saen-record ", env!("CARGO_PKG_VERSION")))
             .compression(compress.then_some(mcap::Compression::Zstd))
             .compression_threads(0)
+            // Level 1, zstd's fastest: on the 40 s scissors record it was both
+            // faster and smaller than the crate's default (docs/run-records.md).
+            .compression_level(1)
             .chunk_size(None)
             .disable_seeking(true);
         let mcap = options
