@@ -11,7 +11,8 @@
 //! `sponge_picked`, `upper_offset_m`, `lower_offset_m`) and the State
 //! transitions (`open`, `close`). Metrics are recorded when they change, so
 //! each is a step function of time here. `--dump` also prints every metric
-//! change and the object positions every 0.25 s (`CHOPSTICKS_DUMP_DT`).
+//! change and the object positions every 0.25 s (`CHOPSTICKS_DUMP_DT`);
+//! `--contacts T0 T1` every hand contact with a stick between T0 and T1 s.
 
 use std::process::ExitCode;
 
@@ -58,6 +59,22 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
+    // `--contacts T0 T1`: every hand contact with a stick between T0 and T1
+    // (s), world frame (link, point, normal, force).
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(k) = args.iter().position(|a| a == "--contacts") {
+        let t0: f64 = args.get(k + 1).and_then(|s| s.parse().ok()).unwrap_or(0.0);
+        let t1: f64 = args.get(k + 2).and_then(|s| s.parse().ok()).unwrap_or(f64::MAX);
+        for c in rec.contacts.iter().filter(|c| c.t >= t0 && c.t <= t1) {
+            for p in c.contacts.iter().filter(|p| p.other.starts_with("chopstick")) {
+                println!(
+                    "contact {:8.3} {} {} f {:.3} N p [{:.4}, {:.4}, {:.4}] n [{:.2}, {:.2}, {:.2}]",
+                    c.t, p.link, p.other, p.force, p.point[0], p.point[1], p.point[2],
+                    p.normal[0], p.normal[1], p.normal[2]
+                );
+            }
+        }
+    }
     if std::env::args().any(|a| a == "--dump") {
         // Every metric change and the objects every 0.25 s, for tuning.
         for m in &rec.metrics {

@@ -73,6 +73,15 @@ pub struct SimConfig {
     /// Constraint-solver (PGS) sweeps per substep. Cheap next to a substep;
     /// the second sweep halves the welds' angular error (`docs/sim.md`).
     pub pgs_iterations: usize,
+    /// Sweeps of rapier's relax pass per substep
+    /// (`num_internal_stabilization_iterations`). Unless
+    /// `friction_in_bias_pass`, friction is solved only there, so this is
+    /// the friction sweep count; rapier's default is 1.
+    pub friction_iterations: usize,
+    /// Whether friction is also solved in the biased pass, where its
+    /// tangential anchor bias pulls leftover slip back (rapier's default:
+    /// false).
+    pub friction_in_bias_pass: bool,
     /// One multibody per kinematic chain: the chains hanging from the
     /// robot's root and from each palm (fingers, thumb, a palm-joint
     /// sub-tree, the arms of a dual-arm robot) are multibodies of their own,
@@ -111,6 +120,8 @@ impl Default for SimConfig {
             physics_dt: 0.005,
             solver_iterations: 4,
             pgs_iterations: 2,
+            friction_iterations: 1,
+            friction_in_bias_pass: false,
             multibody_per_chain: true,
             gravity: [0.0, 0.0, -9.81],
             contacts: ContactConfig::default(),
@@ -161,9 +172,11 @@ impl SimConfig {
                 what: "`gravity` must be finite".into(),
             });
         }
-        if self.solver_iterations == 0 || self.pgs_iterations == 0 {
+        if self.solver_iterations == 0 || self.pgs_iterations == 0 || self.friction_iterations == 0
+        {
             return Err(SimError::BadConfig {
-                what: "`solver_iterations` and `pgs_iterations` must be ≥ 1".into(),
+                what: "`solver_iterations`, `pgs_iterations` and `friction_iterations` must be ≥ 1"
+                    .into(),
             });
         }
         Ok(())

@@ -53,6 +53,9 @@
 //! (N·m·s/rad, default 0), `hinge = [x, y, z]` (world axis: a hinge
 //! instead of a ball joint), `weld = true` (no free axis). Paper: `width`, `height`, `plane_tolerance`,
 //! `resolution`, `scissors`. Sponge: `size`, `mass`, `stiffness_scale`.
+//! `[solver]` (optional; `docs/sim.md`): `substeps`, `pgs_iterations`,
+//! `friction_iterations` (1–64 each) and `friction_in_bias_pass` (bool)
+//! override the simulator's defaults for this scene.
 //! `[sweep]` (ranges for `saen sweep`) is described in `sweep.rs`,
 //! `[[outcomes]]` (success thresholds) in `outcomes.rs`.
 
@@ -79,7 +82,38 @@ pub const SCENARIO_KEYS: &[&str] = &[
     "metrics",
     "sweep",
     "outcomes",
+    "solver",
 ];
+
+/// `[solver]`: each key optional, counts ≥ 1.
+fn solver(t: &TableReader<'_>) -> Option<super::SolverSpec> {
+    let count = |key: &'static str| -> Option<Option<usize>> {
+        match t.get(key) {
+            None => Some(None),
+            Some(v) => match v.usize() {
+                Some(n) if (1..=64).contains(&n) => Some(Some(n)),
+                Some(_) => {
+                    v.error(format!("`{}` must be from 1 to 64", t.path()));
+                    None
+                }
+                None => None,
+            },
+        }
+    };
+    let substeps = count("substeps");
+    let pgs = count("pgs_iterations");
+    let friction = count("friction_iterations");
+    let bias = match t.get("friction_in_bias_pass") {
+        None => Some(None),
+        Some(v) => v.bool().map(Some),
+    };
+    Some(super::SolverSpec {
+        substeps: substeps?,
+        pgs_iterations: pgs?,
+        friction_iterations: friction?,
+        friction_in_bias_pass: bias?,
+    })
+}
 
 fn pose(v: Option<Value<'_>>) -> Option<IsometryMatrix3<f64>> {
     let Some(v) = v else {
@@ -467,8 +501,13 @@ fn read(root: &TableReader<'_>) -> Option<Scenario> {
         .iter()
         .map(|t| super::outcomes::outcome(t, &known.metrics))
         .collect();
+    let solver = match root.get("solver").and_then(|v| v.table()) {
+        Some(t) => solver(&t),
+        None => Some(super::SolverSpec::default()),
+    };
     Some(Scenario {
         name,
+        solver: solver?,
         robot: robot?,
         materials: materials.into_iter().collect::<Option<_>>()?,
         environment: environment.into_iter().collect::<Option<_>>()?,

@@ -91,6 +91,46 @@ pub struct Scenario {
     /// What counts as success (`[[outcomes]]`), judged by `saen run` and
     /// `saen sweep` alike.
     pub outcomes: Vec<OutcomeSpec>,
+    /// Contact-solver settings this scene needs (`[solver]`); unset keys keep
+    /// the [`SimConfig`](crate::SimConfig) given to [`Sim::new`](crate::Sim::new).
+    pub solver: SolverSpec,
+}
+
+/// `[solver]`: rapier solver settings a scene overrides (`docs/sim.md`).
+/// Each `None` keeps the [`SimConfig`](crate::SimConfig) value.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SolverSpec {
+    /// Substeps per physics step ([`SimConfig::solver_iterations`](crate::SimConfig::solver_iterations)).
+    pub substeps: Option<usize>,
+    /// PGS sweeps of the biased pass per substep
+    /// ([`SimConfig::pgs_iterations`](crate::SimConfig::pgs_iterations)).
+    pub pgs_iterations: Option<usize>,
+    /// Sweeps of the relax pass per substep, the only pass that solves
+    /// friction unless `friction_in_bias_pass`
+    /// ([`SimConfig::friction_iterations`](crate::SimConfig::friction_iterations)).
+    pub friction_iterations: Option<usize>,
+    /// Whether friction is also solved, with its anchor bias, in the biased
+    /// pass ([`SimConfig::friction_in_bias_pass`](crate::SimConfig::friction_in_bias_pass)).
+    pub friction_in_bias_pass: Option<bool>,
+}
+
+impl SolverSpec {
+    /// `config` with this scene's overrides applied.
+    pub fn apply(&self, mut config: crate::SimConfig) -> crate::SimConfig {
+        if let Some(n) = self.substeps {
+            config.solver_iterations = n;
+        }
+        if let Some(n) = self.pgs_iterations {
+            config.pgs_iterations = n;
+        }
+        if let Some(n) = self.friction_iterations {
+            config.friction_iterations = n;
+        }
+        if let Some(b) = self.friction_in_bias_pass {
+            config.friction_in_bias_pass = b;
+        }
+        config
+    }
 }
 
 impl Scenario {

@@ -20,6 +20,8 @@ fn integration_parameters(config: &SimConfig) -> IntegrationParameters {
         dt: config.physics_dt as f32,
         num_solver_iterations: config.solver_iterations,
         num_internal_pgs_iterations: config.pgs_iterations,
+        num_internal_stabilization_iterations: config.friction_iterations,
+        friction_in_bias_pass: config.friction_in_bias_pass,
         ..IntegrationParameters::default()
     };
     p.contact_softness = SpringCoefficients::new(
@@ -41,7 +43,9 @@ impl Sim {
     /// posture, the environment, the objects present from the start, and the
     /// operator's script. `robot` is the robot the scenario names (load it
     /// with `Robot::load(&scenario.robot.name)`).
+    /// The scenario's `[solver]` overrides `config`'s solver settings.
     pub fn new(robot: &Robot, scenario: &Scenario, config: SimConfig) -> Result<Sim, SimError> {
+        let config = scenario.solver.apply(config);
         config.validate()?;
         let mut world = PhysicsWorld::new();
         world.gravity = crate::convert::vec_to(&config.gravity.into());
