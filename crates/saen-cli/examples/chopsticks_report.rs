@@ -93,6 +93,7 @@ fn main() -> ExitCode {
             let q: Vec<String> = j.position.iter().map(|x| format!("{x:.4}")).collect();
             println!("q {:8.3} {}", j.t, q.join(","));
         }
+        let palm = rec.header.base_in_world.to_isometry();
         let mut next = 0.0;
         for o in &rec.objects {
             if o.t + 1e-9 < next {
@@ -105,6 +106,21 @@ fn main() -> ExitCode {
                     "body {:8.3} {} [{:.4}, {:.4}, {:.4}]",
                     o.t, b.name, p[0], p[1], p[2]
                 );
+                // A stick's ends (±0.22 m along body z) in the palm frame.
+                if b.name.starts_with("chopstick") {
+                    let body = saen_record::PoseRecord {
+                        position: b.position,
+                        orientation: b.orientation,
+                    }
+                    .to_isometry();
+                    let in_palm = palm.inverse() * body;
+                    let end = |z: f64| in_palm * nalgebra::Point3::new(0.0, 0.0, z);
+                    let (r, t) = (end(-0.22), end(0.22));
+                    println!(
+                        "ends {:8.3} {} rear [{:.4}, {:.4}, {:.4}] tip [{:.4}, {:.4}, {:.4}] (palm frame)",
+                        o.t, b.name, r.x, r.y, r.z, t.x, t.y, t.z
+                    );
+                }
             }
         }
     }
