@@ -133,3 +133,61 @@ fn issue_7_chopsticks_40_s_outcomes() {
     }
     crate::sweep::recorded_outcome(&rec, "sponge_picked.longest_s");
 }
+
+const CONTACT_TASK: &str = "tasks/chopsticks-contact.toml";
+
+/// Issue 10, Deliver 4, first milestone (`tasks/chopsticks-contact.toml`):
+/// the upper stick is placed and let go, never attached, and stays in the
+/// hand by contact alone for 40 s (≈ 6 s wall in release) while the
+/// forefinger and the middle finger open and close it; the lower stick is
+/// still welded. Asserted as measured in docs/experiments.md: the rear end
+/// within 4 cm of where the operator let go (palm frame; 3.7 mm measured),
+/// ≥ 10 tip-gap cycles ≤ 5 mm → ≥ 30 mm (15), every complete closing ended
+/// by the forefinger's force. Not asserted because not met: the thumb's
+/// force reference, a contact-held lower stick, the sponge.
+#[test]
+fn issue_10_chopsticks_contact_upper_stick_held_by_contact_40_s() {
+    let (_, rec) = run_recorded(CONTACT_TASK, "40", "chopsticks-contact.mcap");
+    // The operator places both sticks and attaches (welds) only the lower.
+    let acts: Vec<(&str, &str)> = rec
+        .operator
+        .iter()
+        .map(|o| (o.action.as_str(), o.object.as_str()))
+        .collect();
+    assert!(acts.contains(&("place", "chopstick_upper")), "{acts:?}");
+    assert!(!acts.contains(&("attach", "chopstick_upper")), "{acts:?}");
+    let let_go = rec
+        .operator
+        .iter()
+        .find(|o| o.object == "chopstick_upper")
+        .map(|o| o.t + 1.0)
+        .expect("the upper stick is placed");
+    let worst = rec
+        .metrics
+        .iter()
+        .filter(|m| m.name == "upper_offset_m" && m.t > let_go)
+        .map(|m| m.value)
+        .fold(0.0, f64::max);
+    assert!(worst < 0.04, "upper stick {worst} m from where it was let go");
+    let tr = &rec.transitions;
+    let closings: Vec<_> = tr.iter().filter(|t| t.from == "close").collect();
+    assert!(closings.len() >= 10, "{} closings", closings.len());
+    for c in &closings {
+        assert!(c.event.starts_with("ReachedToForce"), "{:.2} s: {}", c.t, c.event);
+    }
+    for label in [
+        "tip_gap_m.cycles",
+        "upper_offset_m.max",
+        "lower_offset_m.max",
+    ] {
+        let (value, passed) = crate::sweep::recorded_outcome(&rec, label);
+        assert!(passed, "{label}: {value}");
+    }
+}
+
+#[test]
+fn issue_10_chopsticks_contact_task_checks() {
+    let out = saen(&["check", CONTACT_TASK]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    assert!(out.stdout.contains("6 states"), "{}", out.stdout);
+}

@@ -53,7 +53,7 @@
 //! (N·m·s/rad, default 0), `hinge = [x, y, z]` (world axis: a hinge
 //! instead of a ball joint), `weld = true` (no free axis). Paper: `width`, `height`, `plane_tolerance`,
 //! `resolution`, `scissors`. Sponge: `size`, `mass`, `stiffness_scale`.
-//! `[solver]` (optional; `docs/sim.md`): `substeps`, `pgs_iterations`,
+//! `[physics]` (optional; `docs/sim.md`): `substeps`, `pgs_iterations`,
 //! `friction_iterations` (1–64 each) and `friction_in_bias_pass` (bool)
 //! override the simulator's defaults for this scene.
 //! `[sweep]` (ranges for `saen sweep`) is described in `sweep.rs`,
@@ -82,11 +82,11 @@ pub const SCENARIO_KEYS: &[&str] = &[
     "metrics",
     "sweep",
     "outcomes",
-    "solver",
+    "physics",
 ];
 
-/// `[solver]`: each key optional, counts ≥ 1.
-fn solver(t: &TableReader<'_>) -> Option<super::SolverSpec> {
+/// `[physics]`: each key optional, counts ≥ 1.
+fn physics(t: &TableReader<'_>) -> Option<super::PhysicsSpec> {
     let count = |key: &'static str| -> Option<Option<usize>> {
         match t.get(key) {
             None => Some(None),
@@ -107,7 +107,7 @@ fn solver(t: &TableReader<'_>) -> Option<super::SolverSpec> {
         None => Some(None),
         Some(v) => v.bool().map(Some),
     };
-    Some(super::SolverSpec {
+    Some(super::PhysicsSpec {
         substeps: substeps?,
         pgs_iterations: pgs?,
         friction_iterations: friction?,
@@ -501,13 +501,13 @@ fn read(root: &TableReader<'_>) -> Option<Scenario> {
         .iter()
         .map(|t| super::outcomes::outcome(t, &known.metrics))
         .collect();
-    let solver = match root.get("solver").and_then(|v| v.table()) {
-        Some(t) => solver(&t),
-        None => Some(super::SolverSpec::default()),
+    let solver = match root.get("physics").and_then(|v| v.table()) {
+        Some(t) => physics(&t),
+        None => Some(super::PhysicsSpec::default()),
     };
     Some(Scenario {
         name,
-        solver: solver?,
+        physics: solver?,
         robot: robot?,
         materials: materials.into_iter().collect::<Option<_>>()?,
         environment: environment.into_iter().collect::<Option<_>>()?,

@@ -91,15 +91,15 @@ pub struct Scenario {
     /// What counts as success (`[[outcomes]]`), judged by `saen run` and
     /// `saen sweep` alike.
     pub outcomes: Vec<OutcomeSpec>,
-    /// Contact-solver settings this scene needs (`[solver]`); unset keys keep
+    /// Contact-solver settings this scene needs (`[physics]`); unset keys keep
     /// the [`SimConfig`](crate::SimConfig) given to [`Sim::new`](crate::Sim::new).
-    pub solver: SolverSpec,
+    pub physics: PhysicsSpec,
 }
 
-/// `[solver]`: rapier solver settings a scene overrides (`docs/sim.md`).
+/// `[physics]`: rapier solver settings a scene overrides (`docs/sim.md`).
 /// Each `None` keeps the [`SimConfig`](crate::SimConfig) value.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct SolverSpec {
+pub struct PhysicsSpec {
     /// Substeps per physics step ([`SimConfig::solver_iterations`](crate::SimConfig::solver_iterations)).
     pub substeps: Option<usize>,
     /// PGS sweeps of the biased pass per substep
@@ -114,7 +114,7 @@ pub struct SolverSpec {
     pub friction_in_bias_pass: Option<bool>,
 }
 
-impl SolverSpec {
+impl PhysicsSpec {
     /// `config` with this scene's overrides applied.
     pub fn apply(&self, mut config: crate::SimConfig) -> crate::SimConfig {
         if let Some(n) = self.substeps {

@@ -43,9 +43,9 @@ impl Sim {
     /// posture, the environment, the objects present from the start, and the
     /// operator's script. `robot` is the robot the scenario names (load it
     /// with `Robot::load(&scenario.robot.name)`).
-    /// The scenario's `[solver]` overrides `config`'s solver settings.
+    /// The scenario's `[physics]` overrides `config`'s solver settings.
     pub fn new(robot: &Robot, scenario: &Scenario, config: SimConfig) -> Result<Sim, SimError> {
-        let config = scenario.solver.apply(config);
+        let config = scenario.physics.apply(config);
         config.validate()?;
         let mut world = PhysicsWorld::new();
         world.gravity = crate::convert::vec_to(&config.gravity.into());

@@ -179,3 +179,30 @@ with = ["table"]
         "{e}"
     );
 }
+
+/// Issue 10: a scene's `[physics]` table overrides the simulator's solver
+/// settings; bad counts are reported with their place in the file.
+#[test]
+fn issue_10_physics_keys_override_the_solver_settings() {
+    let text = "name = \"p\"\n[physics]\nsubsteps = 8\nfriction_iterations = 3\nfriction_in_bias_pass = true\n";
+    let scenario = Scenario::from_toml(&Source::new("p.toml", text)).unwrap();
+    let robot = common::robot(&scenario.robot.name);
+    let sim = Sim::new(&robot, &scenario, SimConfig::default()).unwrap();
+    let c = sim.config();
+    assert_eq!(c.solver_iterations, 8);
+    assert_eq!(c.friction_iterations, 3);
+    assert!(c.friction_in_bias_pass);
+    assert_eq!(c.pgs_iterations, SimConfig::default().pgs_iterations);
+
+    let bad = "name = \"p\"\n[physics]\nsubstep = 8\npgs_iterations = 0\nfriction_in_bias_pass = 1\n";
+    let Err(ScenarioError::Config { diagnostics }) =
+        Scenario::from_toml(&Source::new("bad.toml", bad))
+    else {
+        panic!("bad [physics] accepted");
+    };
+    let text = diagnostics.to_string();
+    assert!(text.contains("unknown key `substep`"), "{text}");
+    assert!(text.contains("1 to 64"), "{text}");
+    assert!(text.contains("bad.toml:4"), "{text}");
+    assert_eq!(diagnostics.error_count(), 3, "{text}");
+}
