@@ -64,13 +64,28 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
     if let Some(k) = args.iter().position(|a| a == "--contacts") {
         let t0: f64 = args.get(k + 1).and_then(|s| s.parse().ok()).unwrap_or(0.0);
-        let t1: f64 = args.get(k + 2).and_then(|s| s.parse().ok()).unwrap_or(f64::MAX);
+        let t1: f64 = args
+            .get(k + 2)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(f64::MAX);
         for c in rec.contacts.iter().filter(|c| c.t >= t0 && c.t <= t1) {
-            for p in c.contacts.iter().filter(|p| p.other.starts_with("chopstick")) {
+            for p in c
+                .contacts
+                .iter()
+                .filter(|p| p.other.starts_with("chopstick"))
+            {
                 println!(
                     "contact {:8.3} {} {} f {:.3} N p [{:.4}, {:.4}, {:.4}] n [{:.2}, {:.2}, {:.2}]",
-                    c.t, p.link, p.other, p.force, p.point[0], p.point[1], p.point[2],
-                    p.normal[0], p.normal[1], p.normal[2]
+                    c.t,
+                    p.link,
+                    p.other,
+                    p.force,
+                    p.point[0],
+                    p.point[1],
+                    p.point[2],
+                    p.normal[0],
+                    p.normal[1],
+                    p.normal[2]
                 );
             }
         }

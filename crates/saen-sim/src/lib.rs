@@ -86,6 +86,6 @@ pub use contacts::{ContactPoint, LinkContacts};
 pub use error::{ScenarioError, SimError};
 pub use hand_contacts::{ContactTally, HandContact, LinkTally, MAX_HAND_CONTACTS, contact_summary};
 pub use plant::{Actuation, AttachmentError};
-pub use scenario::{Scenario, PhysicsSpec};
+pub use scenario::{PhysicsSpec, Scenario};
 pub use sim::{BodyId, BodyInfo, BodyKind, ObjectJoint, OperatorDone, Sim};
 pub use task_plant::SimPlant;

@@ -168,12 +168,20 @@ fn issue_10_chopsticks_contact_upper_stick_held_by_contact_40_s() {
         .filter(|m| m.name == "upper_offset_m" && m.t > let_go)
         .map(|m| m.value)
         .fold(0.0, f64::max);
-    assert!(worst < 0.04, "upper stick {worst} m from where it was let go");
+    assert!(
+        worst < 0.04,
+        "upper stick {worst} m from where it was let go"
+    );
     let tr = &rec.transitions;
     let closings: Vec<_> = tr.iter().filter(|t| t.from == "close").collect();
     assert!(closings.len() >= 10, "{} closings", closings.len());
     for c in &closings {
-        assert!(c.event.starts_with("ReachedToForce"), "{:.2} s: {}", c.t, c.event);
+        assert!(
+            c.event.starts_with("ReachedToForce"),
+            "{:.2} s: {}",
+            c.t,
+            c.event
+        );
     }
     for label in [
         "tip_gap_m.cycles",

@@ -194,7 +194,8 @@ fn issue_10_physics_keys_override_the_solver_settings() {
     assert!(c.friction_in_bias_pass);
     assert_eq!(c.pgs_iterations, SimConfig::default().pgs_iterations);
 
-    let bad = "name = \"p\"\n[physics]\nsubstep = 8\npgs_iterations = 0\nfriction_in_bias_pass = 1\n";
+    let bad =
+        "name = \"p\"\n[physics]\nsubstep = 8\npgs_iterations = 0\nfriction_in_bias_pass = 1\n";
     let Err(ScenarioError::Config { diagnostics }) =
         Scenario::from_toml(&Source::new("bad.toml", bad))
     else {
