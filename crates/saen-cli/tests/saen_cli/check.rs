@@ -53,16 +53,16 @@ fn issue_16_check_recognises_a_scenario_file() {
 fn issue_16_check_of_a_folder_checks_every_file_in_it() {
     let out = saen(&["check", "tasks/"]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
-    // Two tasks (each also checks its scenario) and the two scenarios.
+    // Three tasks (each also checks its scenario) and the three scenarios.
     assert_eq!(
         out.stdout.matches("ok — scenario").count(),
-        4,
+        6,
         "{}",
         out.stdout
     );
     assert!(
         out.stdout
-            .contains("tasks/: 4 file(s) checked: 4 ok, 0 with errors; 0 skipped"),
+            .contains("tasks/: 6 file(s) checked: 6 ok, 0 with errors; 0 skipped"),
         "{}",
         out.stdout
     );
