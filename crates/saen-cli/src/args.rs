@@ -274,6 +274,15 @@ pub struct BenchArgs {
     /// Timed samples per point count (each a batch of calls).
     #[arg(long, default_value_t = 200)]
     pub samples: usize,
+    /// `control` only: also time a textbook cycle (dense stacked J, eq. 12
+    /// by nalgebra's SVD pseudo-inverse) on the same inputs, in batches
+    /// alternating with saen's, and print both and their ratio.
+    #[arg(long)]
+    pub baseline: bool,
+    /// `control` only: also time each stage of the cycle alone, with its
+    /// floating-point operation count.
+    #[arg(long)]
+    pub stages: bool,
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,

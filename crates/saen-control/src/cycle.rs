@@ -42,8 +42,9 @@ impl Controller {
         self.kin.update(q)?;
         self.references(forces)?;
         self.jacobians()?;
-        self.fold_groups();
-        self.solve(q);
+        self.fold_groups::<true>();
+        self.solve_free();
+        self.apply_limits(q);
         if self.report.qdot.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteCommand);
         }
@@ -52,7 +53,7 @@ impl Controller {
     }
 
     /// `v_r` (eq. 2–8) of every point and its offset from its link origin.
-    fn references<F: ForceReadout + ?Sized>(&mut self, forces: &F) -> Result<(), ControlError> {
+    pub(crate) fn references<F: ForceReadout + ?Sized>(&mut self, forces: &F) -> Result<(), ControlError> {
         for (i, s) in self.slots.iter().enumerate() {
             let bp = s.cp.site.body_point();
             let pose = self.kin.link_pose(bp.link);
@@ -81,7 +82,7 @@ impl Controller {
     }
 
     /// `J_ℓ` (6×L, at the link origin) of every group.
-    fn jacobians(&mut self) -> Result<(), ControlError> {
+    pub(crate) fn jacobians(&mut self) -> Result<(), ControlError> {
         let n = self.model.dof();
         let Workspace { jac, slot_of, .. } = &mut self.ws;
         for g in &self.groups {
@@ -101,10 +102,13 @@ impl Controller {
         Ok(())
     }
 
-    /// Every group's weighted rows, reduced to ≤ 6, folded into the tree QR.
-    fn fold_groups(&mut self) {
+    /// Every group's weighted rows, reduced to ≤ 6, folded into the tree QR
+    /// (with `FOLD = false` only reduced: the stage timing separates the two).
+    pub(crate) fn fold_groups<const FOLD: bool>(&mut self) {
         let ws = &mut self.ws;
-        ws.ls.clear();
+        if FOLD {
+            ws.ls.clear();
+        }
         for g in &self.groups {
             let l = g.pattern.len();
             let jac = &ws.jac[g.off..g.off + 6 * l];
@@ -130,14 +134,14 @@ impl Controller {
                 }
                 m
             };
-            if m > 0 {
+            if FOLD && m > 0 {
                 ws.ls.add_block(&g.pattern, m, &mut ws.block[..m * (l + 1)]);
             }
         }
     }
 
-    /// The exact solve, then limits; writes `qdot`.
-    fn solve(&mut self, q: &[f64]) {
+    /// The exact solve of the active columns into `xa`.
+    pub(crate) fn solve_free(&mut self) {
         let n = self.model.dof();
         let ws = &mut self.ws;
         let na = ws.cs.load(&ws.ls);
@@ -148,6 +152,12 @@ impl Controller {
         self.report.rank = info.rank;
         self.report.method = info.method;
         self.report.active = na;
+    }
+
+    /// The limit policy on `xa`, then `qdot`.
+    pub(crate) fn apply_limits(&mut self, q: &[f64]) {
+        let ws = &mut self.ws;
+        let na = self.report.active;
         self.report.saturated = 0;
         if self.config.enforce_limits && na > 0 {
             let limits = self.model.dof_limits();
@@ -173,7 +183,7 @@ impl Controller {
     }
 
     /// `E` (eq. 11) for the command, split over the points.
-    fn integrated_error(&mut self) {
+    pub(crate) fn integrated_error(&mut self) {
         let n = self.model.dof();
         let qdot = &self.report.qdot;
         for (g, t) in self.groups.iter().zip(self.ws.twist.iter_mut()) {

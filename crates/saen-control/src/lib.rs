@@ -32,6 +32,7 @@
 
 #![warn(missing_docs)]
 
+pub mod baseline;
 mod config;
 mod controller;
 mod cycle;
@@ -45,6 +46,8 @@ pub mod reference;
 mod report;
 pub mod request;
 pub mod stability;
+#[cfg(feature = "stages")]
+pub mod stages;
 pub mod workload;
 
 pub use config::ControlConfig;

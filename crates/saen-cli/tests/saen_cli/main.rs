@@ -1,6 +1,7 @@
 //! Integration tests of the `saen` binary (one test binary; modules per subcommand).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
+mod bench;
 mod check;
 mod chopsticks;
 mod common;

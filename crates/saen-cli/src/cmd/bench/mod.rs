@@ -1,22 +1,22 @@
 //! `saen bench`: median time per call of saen's hot paths, as text or JSON.
 
+mod control;
+
 use std::hint::black_box;
 use std::sync::Arc;
 use std::time::Instant;
 
 use miette::{IntoDiagnostic, Result, miette};
 use nalgebra::DMatrix;
-use saen_control::workload::control_workload;
 use saen_model::{Kinematics, workload};
 use serde_json::json;
 
 use crate::args::{BenchArgs, BenchTarget};
 use crate::parse;
 
-/// Times `f` in `samples` batches sized to ~2 ms each; returns per-call ns
-/// (median, p10, p90) over the batches.
-fn time_calls(samples: usize, mut f: impl FnMut()) -> (f64, f64, f64) {
-    // Size a batch so that one takes about 2 ms.
+/// The number of calls of `f` that take about `seconds` (after 20 ms of
+/// warm-up calls).
+fn batch_size(seconds: f64, f: &mut impl FnMut()) -> u64 {
     let start = Instant::now();
     let mut calls = 0u64;
     while start.elapsed().as_micros() < 20_000 {
@@ -24,22 +24,49 @@ fn time_calls(samples: usize, mut f: impl FnMut()) -> (f64, f64, f64) {
         calls += 1;
     }
     let per_call = start.elapsed().as_secs_f64() / calls as f64;
-    let batch = ((0.002 / per_call) as u64).max(1);
-    let mut ns: Vec<f64> = (0..samples.max(1))
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..batch {
-                f();
-            }
-            t.elapsed().as_secs_f64() * 1e9 / batch as f64
-        })
-        .collect();
-    ns.sort_by(f64::total_cmp);
-    let at = |p: f64| ns[((ns.len() - 1) as f64 * p).round() as usize];
+    ((seconds / per_call) as u64).max(1)
+}
+
+/// Per-call ns of one batch of `batch` calls.
+fn time_batch(batch: u64, f: &mut impl FnMut()) -> f64 {
+    let t = Instant::now();
+    for _ in 0..batch {
+        f();
+    }
+    t.elapsed().as_secs_f64() * 1e9 / batch as f64
+}
+
+/// (median, p10, p90) of `xs` (sorted in place; `xs` non-empty).
+fn quantiles(xs: &mut [f64]) -> (f64, f64, f64) {
+    xs.sort_by(f64::total_cmp);
+    let at = |p: f64| xs[((xs.len() - 1) as f64 * p).round() as usize];
     (at(0.5), at(0.1), at(0.9))
 }
 
+/// Times `f` in `samples` batches sized to ~2 ms each; returns per-call ns
+/// (median, p10, p90) over the batches.
+fn time_calls(samples: usize, mut f: impl FnMut()) -> (f64, f64, f64) {
+    let batch = batch_size(0.002, &mut f);
+    let mut ns: Vec<f64> = (0..samples.max(1))
+        .map(|_| time_batch(batch, &mut f))
+        .collect();
+    quantiles(&mut ns)
+}
+
+/// The 1, 5 and 15 minute load averages (Linux), recorded with every
+/// measurement: the machine is shared.
+fn load_average() -> Option<[f64; 3]> {
+    let s = std::fs::read_to_string("/proc/loadavg").ok()?;
+    let mut it = s.split_whitespace().map(|v| v.parse::<f64>().ok());
+    Some([it.next()??, it.next()??, it.next()??])
+}
+
 pub fn run(args: &BenchArgs) -> Result<()> {
+    if (args.baseline || args.stages) && !matches!(args.what, BenchTarget::Control) {
+        return Err(miette!(
+            "--baseline and --stages apply to `saen bench control` only"
+        ));
+    }
     let robot = parse::robot(&args.robot)?;
     let mut results = Vec::new();
     // A touch scan has no point count: measure it once, reporting the taxels.
@@ -88,17 +115,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                 r
             }
             BenchTarget::Control => {
-                let mut w = control_workload(&robot, n).map_err(|e| miette!("{e}"))?;
-                let mut err = None;
-                let r = time_calls(args.samples, || {
-                    if let Err(e) = w.controller.cycle(black_box(&w.q), w.forces.as_slice()) {
-                        err = Some(e.to_string());
-                    }
-                });
-                if let Some(e) = err {
-                    return Err(miette!("{e}"));
+                let (entry, text) = control::control(args, &robot, n)?;
+                results.push(entry);
+                if !args.json {
+                    print!("{text}");
                 }
-                r
+                continue;
             }
         };
         let key = if matches!(args.what, BenchTarget::Touch) {
@@ -125,8 +147,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         "robot": robot.name(),
         "dof": robot.model.dof(),
         "samples": args.samples,
+        "load_average": load_average(),
         "results": results,
     });
+    if !args.json && let Some([a, b, c]) = load_average() {
+        println!("load average {a:.2} {b:.2} {c:.2}");
+    }
     if let Some(path) = &args.out {
         std::fs::write(
             path,
