@@ -5,7 +5,7 @@
 //! convention): applied to `[α; x]` it gives `[β; 0]`.
 
 /// Sum of squares of a slice.
-#[inline]
+#[inline(always)]
 pub(crate) fn sum_sq(x: &[f64]) -> f64 {
     x.iter().map(|v| v * v).sum()
 }
@@ -13,7 +13,7 @@ pub(crate) fn sum_sq(x: &[f64]) -> f64 {
 /// Builds the reflection that maps `[alpha; x]` to `[beta; 0]`. Overwrites
 /// `x` with the reflector's tail and returns `(beta, tau)`. A zero `x` gives
 /// `tau = 0` (the identity) and `beta = alpha`.
-#[inline]
+#[inline(always)]
 pub(crate) fn reflector(alpha: f64, x: &mut [f64]) -> (f64, f64) {
     let xx = sum_sq(x);
     if xx == 0.0 {
@@ -30,7 +30,7 @@ pub(crate) fn reflector(alpha: f64, x: &mut [f64]) -> (f64, f64) {
 
 /// Same as [`reflector`] for a strided tail (`x[k * stride]`, `k < len`),
 /// used on row-major rows.
-#[inline]
+#[inline(always)]
 pub(crate) fn reflector_strided(
     alpha: f64,
     x: &mut [f64],

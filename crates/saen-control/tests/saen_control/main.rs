@@ -4,6 +4,7 @@
 mod baseline;
 mod common;
 mod controller;
+mod dispatch;
 mod finite;
 mod joint;
 mod limits;
