@@ -6,7 +6,7 @@
 //! Matrices are row-major `n × n` slices with stride `n` unless a function
 //! says otherwise; the column-major work copy of the COD is private.
 
-use super::house::{reflector, reflector_strided, sum_sq};
+use super::house::{dot, reflector, reflector_strided, sum_sq};
 
 /// An upper bound on the 2-norm condition number of the upper-triangular
 /// `r`: `‖R‖_F · √n · ‖M(R)⁻¹‖_∞`, where `M(R)` is the comparison matrix
@@ -178,11 +178,7 @@ fn apply_left(a: &mut [f64], n: usize, k: usize, tau: f64, d: &mut [f64]) {
     let v = &left[k * n + k + 1..k * n + n];
     for j in 0..n - k - 1 {
         let col = &mut right[j * n + k..j * n + n];
-        let mut s = col[0];
-        for (ci, vi) in col[1..].iter().zip(v) {
-            s += ci * vi;
-        }
-        s *= tau;
+        let s = (col[0] + dot(&col[1..], v)) * tau;
         col[0] -= s;
         for (ci, vi) in col[1..].iter_mut().zip(v) {
             *ci -= s * vi;
@@ -422,11 +418,7 @@ pub(crate) fn qr_in_place(a: &mut [f64], rows: usize, cols: usize) {
         let v = &left[k * rows + k + 1..k * rows + rows];
         for j in 0..cols - k - 1 {
             let col = &mut right[j * rows + k..j * rows + rows];
-            let mut s = col[0];
-            for (ci, vi) in col[1..].iter().zip(v) {
-                s += ci * vi;
-            }
-            s *= tau;
+            let s = (col[0] + dot(&col[1..], v)) * tau;
             col[0] -= s;
             for (ci, vi) in col[1..].iter_mut().zip(v) {
                 *ci -= s * vi;

@@ -4,10 +4,32 @@
 //! A reflection is `H = I − τ v vᵀ` with `v = [1; tail]` (LAPACK's `dlarfg`
 //! convention): applied to `[α; x]` it gives `[β; 0]`.
 
+/// `Σ a_i b_i` over the shorter of the two, in four independent partial
+/// sums: a single running sum waits one add latency per element, which is
+/// what bounded the per-link reduction's long column dot products.
+#[inline(always)]
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    let mut acc = [0.0; 4];
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let mut tail = 0.0;
+    for (x, y) in ra.iter().zip(rb) {
+        tail += x * y;
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
 /// Sum of squares of a slice.
 #[inline(always)]
 pub(crate) fn sum_sq(x: &[f64]) -> f64 {
-    x.iter().map(|v| v * v).sum()
+    dot(x, x)
 }
 
 /// Builds the reflection that maps `[alpha; x]` to `[beta; 0]`. Overwrites
