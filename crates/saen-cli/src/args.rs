@@ -283,10 +283,6 @@ pub struct BenchArgs {
     /// floating-point operation count.
     #[arg(long)]
     pub stages: bool,
-    /// `control` only: run saen's cycle with its portable kernels, not the
-    /// SIMD ones picked for this CPU at run time.
-    #[arg(long)]
-    pub portable: bool,
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,

@@ -116,8 +116,6 @@ pub struct Controller {
     pub(crate) groups: Vec<Group>,
     pub(crate) ws: Workspace,
     pub(crate) report: Report,
-    /// The instruction set the cycle runs with (detected at construction).
-    pub(crate) arch: pulp::Arch,
 }
 
 impl Controller {
@@ -133,7 +131,6 @@ impl Controller {
             groups: Vec::new(),
             config,
             model,
-            arch: pulp::Arch::new(),
         })
     }
 
@@ -212,18 +209,6 @@ impl Controller {
             .ok_or(ControlError::UnknownPoint { point })?;
         slot.cp.weight = weight;
         Ok(())
-    }
-
-    /// Runs the cycle with the portable kernels only (`true`) or with the
-    /// best instruction set this CPU has (`false`, the default: AVX2 and FMA
-    /// on x86-64 where present, detected at run time). For benchmarks and
-    /// tests of the fallback; both give the command to rounding.
-    pub fn set_portable(&mut self, portable: bool) {
-        self.arch = if portable {
-            pulp::Arch::Scalar
-        } else {
-            pulp::Arch::new()
-        };
     }
 
     /// The report of the last cycle.

@@ -38,24 +38,7 @@ impl Controller {
         }
     }
 
-    /// The cycle, compiled once per instruction set (every stage below is
-    /// `inline(always)`, so it lands in each copy) and run with the one the
-    /// CPU has.
     fn run<F: ForceReadout + ?Sized>(&mut self, q: &[f64], forces: &F) -> Result<(), ControlError> {
-        let arch = self.arch;
-        arch.dispatch(Cycle {
-            ctl: self,
-            q,
-            forces,
-        })
-    }
-
-    #[inline(always)]
-    fn run_stages<F: ForceReadout + ?Sized>(
-        &mut self,
-        q: &[f64],
-        forces: &F,
-    ) -> Result<(), ControlError> {
         self.kin.update(q)?;
         self.references(forces)?;
         self.jacobians()?;
@@ -70,7 +53,6 @@ impl Controller {
     }
 
     /// `v_r` (eq. 2–8) of every point and its offset from its link origin.
-    #[inline(always)]
     pub(crate) fn references<F: ForceReadout + ?Sized>(&mut self, forces: &F) -> Result<(), ControlError> {
         for (i, s) in self.slots.iter().enumerate() {
             let bp = s.cp.site.body_point();
@@ -100,7 +82,6 @@ impl Controller {
     }
 
     /// `J_ℓ` (6×L, at the link origin) of every group.
-    #[inline(always)]
     pub(crate) fn jacobians(&mut self) -> Result<(), ControlError> {
         let n = self.model.dof();
         let Workspace { jac, slot_of, .. } = &mut self.ws;
@@ -123,7 +104,6 @@ impl Controller {
 
     /// Every group's weighted rows, reduced to ≤ 6, folded into the tree QR
     /// (with `FOLD = false` only reduced: the stage timing separates the two).
-    #[inline(always)]
     pub(crate) fn fold_groups<const FOLD: bool>(&mut self) {
         let ws = &mut self.ws;
         if FOLD {
@@ -161,7 +141,6 @@ impl Controller {
     }
 
     /// The exact solve of the active columns into `xa`.
-    #[inline(always)]
     pub(crate) fn solve_free(&mut self) {
         let n = self.model.dof();
         let ws = &mut self.ws;
@@ -176,7 +155,6 @@ impl Controller {
     }
 
     /// The limit policy on `xa`, then `qdot`.
-    #[inline(always)]
     pub(crate) fn apply_limits(&mut self, q: &[f64]) {
         let ws = &mut self.ws;
         let na = self.report.active;
@@ -205,7 +183,6 @@ impl Controller {
     }
 
     /// `E` (eq. 11) for the command, split over the points.
-    #[inline(always)]
     pub(crate) fn integrated_error(&mut self) {
         let n = self.model.dof();
         let qdot = &self.report.qdot;
@@ -257,28 +234,9 @@ impl Controller {
     }
 }
 
-/// The cycle as a pulp operation. Not a closure: pulp's `with_simd` is
-/// inlined into its target-feature function, but a closure's body is a
-/// function of its own, compiled for the baseline instruction set only.
-struct Cycle<'a, F: ?Sized> {
-    ctl: &'a mut Controller,
-    q: &'a [f64],
-    forces: &'a F,
-}
-
-impl<F: ForceReadout + ?Sized> pulp::WithSimd for Cycle<'_, F> {
-    type Output = Result<(), ControlError>;
-
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _: S) -> Self::Output {
-        self.ctl.run_stages(self.q, self.forces)
-    }
-}
-
 /// A link with one point needs no reduction: its rows are `W_p J_p` with
 /// `J_p = T_p J_ℓ` (columns `[J_v + J_ω × d; J_ω]`), zero-weight axes
 /// skipped. Writes them and the targets to `block`; returns the row count.
-#[inline(always)]
 fn single_point_rows(
     s: &Slot,
     d: &Vector3<f64>,
@@ -321,7 +279,6 @@ fn single_point_rows(
 /// `[v_o; ω]`) and targets `W_p v_r` of a group's points into
 /// `stack` (column-major, `rows × 7`); returns `rows`. Zero-weight axes
 /// are skipped.
-#[inline(always)]
 fn stack_rows(
     g: &Group,
     slots: &[Slot],

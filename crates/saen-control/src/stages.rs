@@ -77,13 +77,17 @@ impl Controller {
         q: &[f64],
         forces: &F,
     ) -> Result<(), ControlError> {
-        let arch = self.arch;
-        arch.dispatch(StageOp {
-            ctl: self,
-            stage,
-            q,
-            forces,
-        })
+        match stage {
+            Stage::Kinematics => self.kin.update(q)?,
+            Stage::References => self.references(forces)?,
+            Stage::Jacobians => self.jacobians()?,
+            Stage::Reduction => self.fold_groups::<false>(),
+            Stage::ReductionAndTreeQr => self.fold_groups::<true>(),
+            Stage::Solve => self.solve_free(),
+            Stage::Limits => self.apply_limits(q),
+            Stage::Error => self.integrated_error(),
+        }
+        Ok(())
     }
 
     /// Floating-point operations of each stage on the current points (see
@@ -129,39 +133,6 @@ impl Controller {
             (Stage::Limits, 4.0 * na),
             (Stage::Error, err),
         ]
-    }
-}
-
-/// One stage as a pulp operation (see `cycle::Cycle` for why not a closure).
-struct StageOp<'a, F: ?Sized> {
-    ctl: &'a mut Controller,
-    stage: Stage,
-    q: &'a [f64],
-    forces: &'a F,
-}
-
-impl<F: ForceReadout + ?Sized> pulp::WithSimd for StageOp<'_, F> {
-    type Output = Result<(), ControlError>;
-
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _: S) -> Self::Output {
-        let StageOp {
-            ctl,
-            stage,
-            q,
-            forces,
-        } = self;
-        match stage {
-            Stage::Kinematics => ctl.kin.update(q)?,
-            Stage::References => ctl.references(forces)?,
-            Stage::Jacobians => ctl.jacobians()?,
-            Stage::Reduction => ctl.fold_groups::<false>(),
-            Stage::ReductionAndTreeQr => ctl.fold_groups::<true>(),
-            Stage::Solve => ctl.solve_free(),
-            Stage::Limits => ctl.apply_limits(q),
-            Stage::Error => ctl.integrated_error(),
-        }
-        Ok(())
     }
 }
 

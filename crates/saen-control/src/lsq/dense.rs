@@ -19,7 +19,6 @@ use super::house::{dot, reflector, reflector_strided, sum_sq};
 ///
 /// `fro2`, if known, is `‖R‖_F²` (equal to `‖CJ‖_F²`, the sum of the
 /// column norms the QR already has), saving a pass.
-#[inline(always)]
 pub(crate) fn kappa_bound(
     r: &[f64],
     n: usize,
@@ -65,7 +64,6 @@ pub(crate) fn back_substitute(r: &[f64], n: usize, c: &[f64], x: &mut [f64]) {
 }
 
 /// [`back_substitute`] with precomputed `inv[i] = 1 / r_ii`.
-#[inline(always)]
 pub(crate) fn back_substitute_inv(r: &[f64], n: usize, c: &[f64], inv: &[f64], x: &mut [f64]) {
     for i in (0..n).rev() {
         let row = &r[i * n + i + 1..i * n + n];
@@ -113,7 +111,6 @@ impl DenseWork {
 /// norm exceeds `tol · |T₁₁|`, then an RZ step that folds the trailing
 /// columns `[T₁₁ T₁₂] Z = [T̃₁₁ 0]` so that `x = P Z [T̃₁₁⁻¹ (Qᵀc)₁; 0]`.
 /// Returns the rank.
-#[inline(always)]
 pub(crate) fn cod_solve(
     r: &[f64],
     n: usize,
@@ -169,7 +166,6 @@ pub(crate) fn cod_solve(
 
 /// Applies the reflector stored in column `k` (rows `k+1..n`, `v₀ = 1`) to
 /// the columns `k+1..n` of `a` and to `d`.
-#[inline(always)]
 fn apply_left(a: &mut [f64], n: usize, k: usize, tau: f64, d: &mut [f64]) {
     if tau == 0.0 {
         return;
@@ -197,7 +193,6 @@ fn apply_left(a: &mut [f64], n: usize, k: usize, tau: f64, d: &mut [f64]) {
 
 /// The RZ step and the solve of a pivoted QR with rank `rank` held in the
 /// column-major `a`, right-hand side `w.d`, permutation `w.perm`.
-#[inline(always)]
 fn rz_and_solve(w: &mut DenseWork, n: usize, rank: usize, x: &mut [f64]) {
     let DenseWork {
         a,
@@ -404,7 +399,6 @@ pub(crate) fn retriangularize(
 /// whose last column is a right-hand side: the first `min(rows, cols − 1)`
 /// columns are triangularised (the right-hand side transformed alongside),
 /// leaving `R` and `Qᵀb` in the top rows.
-#[inline(always)]
 pub(crate) fn qr_in_place(a: &mut [f64], rows: usize, cols: usize) {
     let k_end = rows.min(cols - 1);
     for k in 0..k_end {

@@ -27,7 +27,7 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Sum of squares of a slice.
-#[inline(always)]
+#[inline]
 pub(crate) fn sum_sq(x: &[f64]) -> f64 {
     dot(x, x)
 }
@@ -35,7 +35,7 @@ pub(crate) fn sum_sq(x: &[f64]) -> f64 {
 /// Builds the reflection that maps `[alpha; x]` to `[beta; 0]`. Overwrites
 /// `x` with the reflector's tail and returns `(beta, tau)`. A zero `x` gives
 /// `tau = 0` (the identity) and `beta = alpha`.
-#[inline(always)]
+#[inline]
 pub(crate) fn reflector(alpha: f64, x: &mut [f64]) -> (f64, f64) {
     let xx = sum_sq(x);
     if xx == 0.0 {
@@ -52,7 +52,7 @@ pub(crate) fn reflector(alpha: f64, x: &mut [f64]) -> (f64, f64) {
 
 /// Same as [`reflector`] for a strided tail (`x[k * stride]`, `k < len`),
 /// used on row-major rows.
-#[inline(always)]
+#[inline]
 pub(crate) fn reflector_strided(
     alpha: f64,
     x: &mut [f64],

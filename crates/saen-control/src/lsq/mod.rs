@@ -135,7 +135,6 @@ impl CompactSystem {
     }
 
     /// Packs the columns of `ls` with a nonzero norm; returns their number.
-    #[inline(always)]
     pub fn load(&mut self, ls: &TreeLeastSquares) -> usize {
         let n = ls.ncols();
         let mut na = 0;
@@ -172,7 +171,6 @@ impl CompactSystem {
     }
 
     /// Solves for all active columns; `x[i]` belongs to `active()[i]`.
-    #[inline(always)]
     pub fn solve(&mut self, solver: &Solver, x: &mut [f64]) -> SolveInfo {
         let na = self.na;
         let fro2 = Some(self.fro2);
@@ -223,7 +221,6 @@ impl CompactSystem {
 }
 
 /// The solve of an `n × n` upper triangle with the chosen method.
-#[inline(always)]
 fn solve_triangle(
     r: &[f64],
     c: &[f64],

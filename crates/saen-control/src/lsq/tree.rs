@@ -124,7 +124,6 @@ impl TreeLeastSquares {
     }
 
     /// Starts a new system (zeros `R`, `c` and the column norms).
-    #[inline(always)]
     pub fn clear(&mut self) {
         self.r.fill(0.0);
         self.c.fill(0.0);
@@ -135,7 +134,6 @@ impl TreeLeastSquares {
     /// columns of `block`, which is column-major `m × (L + 1)` with `L =
     /// pattern.len()` and the right-hand side as its last column. `block` is
     /// consumed (overwritten by the elimination).
-    #[inline(always)]
     pub fn add_block(&mut self, pattern: &[usize], m: usize, block: &mut [f64]) {
         let l = pattern.len();
         assert!(block.len() >= m * (l + 1), "block too small");
@@ -162,7 +160,6 @@ impl TreeLeastSquares {
     /// division per column and no scaling pass. Column `j + 1` is updated
     /// first and its reflector computed before the rest of column `j`'s
     /// updates, so that the square root and division overlap them.
-    #[inline(always)]
     fn fold<const M: usize>(&mut self, pattern: &[usize], block: &mut [f64]) {
         let l = pattern.len();
         if l == 0 {

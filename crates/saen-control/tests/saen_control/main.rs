@@ -4,7 +4,6 @@
 mod baseline;
 mod common;
 mod controller;
-mod dispatch;
 mod finite;
 mod joint;
 mod limits;

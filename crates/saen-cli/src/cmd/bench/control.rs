@@ -51,7 +51,6 @@ fn stats(s: (f64, f64, f64)) -> Value {
 /// One point count: the JSON entry and the text lines.
 pub(super) fn control(args: &BenchArgs, robot: &Robot, n: usize) -> Result<(Value, String)> {
     let mut w = control_workload(robot, n).map_err(|e| miette!("{e}"))?;
-    w.controller.set_portable(args.portable);
     let mut err: Option<String> = None;
     let mut text = String::new();
     let head = format!("Control on {} ({} DOF), N = {n:>3}", robot.name(), robot.model.dof());

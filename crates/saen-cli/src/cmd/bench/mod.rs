@@ -62,10 +62,9 @@ fn load_average() -> Option<[f64; 3]> {
 }
 
 pub fn run(args: &BenchArgs) -> Result<()> {
-    if (args.baseline || args.stages || args.portable) && !matches!(args.what, BenchTarget::Control)
-    {
+    if (args.baseline || args.stages) && !matches!(args.what, BenchTarget::Control) {
         return Err(miette!(
-            "--baseline, --stages and --portable apply to `saen bench control` only"
+            "--baseline and --stages apply to `saen bench control` only"
         ));
     }
     let robot = parse::robot(&args.robot)?;
@@ -148,7 +147,6 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         "robot": robot.name(),
         "dof": robot.model.dof(),
         "samples": args.samples,
-        "portable": args.portable,
         "load_average": load_average(),
         "results": results,
     });
