@@ -53,7 +53,10 @@ impl Controller {
     }
 
     /// `v_r` (eq. 2–8) of every point and its offset from its link origin.
-    pub(crate) fn references<F: ForceReadout + ?Sized>(&mut self, forces: &F) -> Result<(), ControlError> {
+    pub(crate) fn references<F: ForceReadout + ?Sized>(
+        &mut self,
+        forces: &F,
+    ) -> Result<(), ControlError> {
         for (i, s) in self.slots.iter().enumerate() {
             let bp = s.cp.site.body_point();
             let pose = self.kin.link_pose(bp.link);

@@ -122,7 +122,13 @@ impl Controller {
         }
         let na = self.report.active as f64;
         // Load (‖R‖_F), certificate (1/r_ii, |r_ij| y_j sums), back substitution.
-        let solve = na + (3.0 * na + 1.5 * na * (na - 1.0)).max(0.0) + na * na;
+        let mut solve = na + (3.0 * na + 1.5 * na * (na - 1.0)).max(0.0) + na * na;
+        if self.report.method == crate::Method::Cod {
+            // Column norms recomputed at each pivot (⅔ n³), the reflections
+            // (⁴⁄₃ n³), the RZ step for the lost columns and the solve.
+            let k = self.report.rank as f64;
+            solve += 2.0 * na * na * na + 4.0 * k * k * (na - k) + na * na;
+        }
         [
             (Stage::Kinematics, fk_flops(&self.model)),
             (Stage::References, refs),
@@ -218,13 +224,19 @@ mod tests {
         let robot = saen_model::Robot::load("left-hand-arm").unwrap();
         for n in [1, 10, 50] {
             let mut w = control_workload(&robot, n).unwrap();
-            let want = w.controller.cycle(&w.q, w.forces.as_slice()).unwrap().clone();
+            let want = w
+                .controller
+                .cycle(&w.q, w.forces.as_slice())
+                .unwrap()
+                .clone();
             // Disturb the state, then rebuild it stage by stage (each twice).
             let q0 = vec![0.0; robot.model.dof()];
             w.controller.cycle(&q0, w.forces.as_slice()).unwrap();
             for stage in Stage::ALL {
                 for _ in 0..2 {
-                    w.controller.run_stage(stage, &w.q, w.forces.as_slice()).unwrap();
+                    w.controller
+                        .run_stage(stage, &w.q, w.forces.as_slice())
+                        .unwrap();
                 }
             }
             assert_eq!(w.controller.report(), &want, "N = {n}");

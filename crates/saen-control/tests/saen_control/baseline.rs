@@ -39,7 +39,10 @@ fn issue_14_baseline_follows_a_changed_reference() {
     let forces: Vec<f64> = w.forces.iter().map(|f| f + 0.3).collect();
     let after = base.cycle(&w.q, forces.as_slice()).unwrap().to_vec();
     let r = w.controller.cycle(&w.q, forces.as_slice()).unwrap();
-    let (x, xb) = (DVector::from_column_slice(&r.qdot), DVector::from_vec(after.clone()));
+    let (x, xb) = (
+        DVector::from_column_slice(&r.qdot),
+        DVector::from_vec(after.clone()),
+    );
     assert!(rel_err(&xb, &x, 1e-12) < 1e-7);
     assert!(rel_err(&DVector::from_vec(before), &xb, 1e-12) > 1e-6);
 }

@@ -53,10 +53,18 @@ pub(super) fn control(args: &BenchArgs, robot: &Robot, n: usize) -> Result<(Valu
     let mut w = control_workload(robot, n).map_err(|e| miette!("{e}"))?;
     let mut err: Option<String> = None;
     let mut text = String::new();
-    let head = format!("Control on {} ({} DOF), N = {n:>3}", robot.name(), robot.model.dof());
+    let head = format!(
+        "Control on {} ({} DOF), N = {n:>3}",
+        robot.name(),
+        robot.model.dof()
+    );
     let mut entry = if args.baseline {
         let mut base = Textbook::new(&w.controller);
-        let ControlWorkload { controller, q, forces } = &mut w;
+        let ControlWorkload {
+            controller,
+            q,
+            forces,
+        } = &mut w;
         let mut base_err: Option<String> = None;
         let p = time_pairs(
             args.samples,
@@ -77,7 +85,15 @@ pub(super) fn control(args: &BenchArgs, robot: &Robot, n: usize) -> Result<(Valu
         let _ = writeln!(
             text,
             "{head}: saen median {:>8.0} ns (p10 {:.0}, p90 {:.0}) | textbook {:>8.0} ns (p10 {:.0}, p90 {:.0}) | textbook/saen {:.2}x (p10 {:.2}, p90 {:.2})",
-            p.saen.0, p.saen.1, p.saen.2, p.baseline.0, p.baseline.1, p.baseline.2, p.ratio.0, p.ratio.1, p.ratio.2
+            p.saen.0,
+            p.saen.1,
+            p.saen.2,
+            p.baseline.0,
+            p.baseline.1,
+            p.baseline.2,
+            p.ratio.0,
+            p.ratio.1,
+            p.ratio.2
         );
         json!({
             "points": n,
@@ -91,7 +107,10 @@ pub(super) fn control(args: &BenchArgs, robot: &Robot, n: usize) -> Result<(Valu
                 err = Some(e.to_string());
             }
         });
-        let _ = writeln!(text, "{head}: median {median:>8.0} ns  (p10 {p10:.0}, p90 {p90:.0})");
+        let _ = writeln!(
+            text,
+            "{head}: median {median:>8.0} ns  (p10 {p10:.0}, p90 {p90:.0})"
+        );
         json!({ "points": n, "median_ns": median, "p10_ns": p10, "p90_ns": p90 })
     };
     if let Some(e) = err {
@@ -117,7 +136,11 @@ pub(super) fn control(args: &BenchArgs, robot: &Robot, n: usize) -> Result<(Valu
 /// Median time of each stage run alone (the tree QR as reduction + QR
 /// minus reduction), with its flop count.
 fn stage_times(samples: usize, w: &mut ControlWorkload) -> Result<Vec<Value>> {
-    let ControlWorkload { controller, q, forces } = w;
+    let ControlWorkload {
+        controller,
+        q,
+        forces,
+    } = w;
     controller
         .cycle(q, forces.as_slice())
         .map_err(|e| miette!("{e}"))?;

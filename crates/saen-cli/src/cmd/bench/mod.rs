@@ -150,7 +150,9 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         "load_average": load_average(),
         "results": results,
     });
-    if !args.json && let Some([a, b, c]) = load_average() {
+    if !args.json
+        && let Some([a, b, c]) = load_average()
+    {
         println!("load average {a:.2} {b:.2} {c:.2}");
     }
     if let Some(path) = &args.out {
