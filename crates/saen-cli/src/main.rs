@@ -2,6 +2,8 @@
 //! [`args`]), calls the library crates, prints text or JSON.
 
 mod args;
+#[macro_use]
+mod out;
 mod cmd;
 mod parse;
 

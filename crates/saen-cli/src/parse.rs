@@ -30,6 +30,6 @@ pub fn robot(name: &str) -> Result<Robot> {
 /// Pretty JSON to stdout.
 pub fn print_json(value: &serde_json::Value) -> Result<()> {
     let s = serde_json::to_string_pretty(value).into_diagnostic()?;
-    println!("{s}");
+    outln!("{s}");
     Ok(())
 }

@@ -38,10 +38,16 @@ impl fmt::Display for Element {
 pub struct Problem {
     /// The element at fault.
     pub element: Element,
-    /// 1-based line of the element in its file, when known.
+    /// 1-based line of the element (or of the attribute at fault) in its
+    /// file, when known.
     pub line: Option<usize>,
+    /// 1-based column of the attribute at fault, when known.
+    pub col: Option<usize>,
     /// What is wrong.
     pub message: String,
+    /// The attribute at fault: the tags leading to it inside the element,
+    /// and its name (e.g. `["inertial", "mass"]`, `value`).
+    pub(crate) attribute: Option<(&'static [&'static str], &'static str)>,
 }
 
 impl Problem {
@@ -49,17 +55,28 @@ impl Problem {
         Self {
             element,
             line: None,
+            col: None,
             message: message.into(),
+            attribute: None,
         }
+    }
+
+    /// The same problem, located at an attribute of the element.
+    pub(crate) fn at(mut self, tags: &'static [&'static str], attribute: &'static str) -> Self {
+        self.attribute = Some((tags, attribute));
+        self
     }
 }
 
 fn list_problems(file: &str, problems: &[Problem]) -> String {
     problems
         .iter()
-        .map(|p| match p.line {
-            Some(line) => format!("  {file}:{line}: {}: {}", p.element, p.message),
-            None => format!("  {file}: {}: {}", p.element, p.message),
+        .map(|p| match (p.line, p.col) {
+            (Some(line), Some(col)) => {
+                format!("  {file}:{line}:{col}: {}: {}", p.element, p.message)
+            }
+            (Some(line), None) => format!("  {file}:{line}: {}: {}", p.element, p.message),
+            _ => format!("  {file}: {}: {}", p.element, p.message),
         })
         .collect::<Vec<_>>()
         .join("\n")

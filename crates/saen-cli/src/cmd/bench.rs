@@ -108,7 +108,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         };
         results.push(json!({ key: n, "median_ns": median, "p10_ns": p10, "p90_ns": p90 }));
         if !args.json {
-            println!(
+            outln!(
                 "{:?} on {} ({} DOF), {} = {n:>3}: median {:>8.0} ns  (p10 {:.0}, p90 {:.0})",
                 args.what,
                 robot.name(),

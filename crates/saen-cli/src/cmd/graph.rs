@@ -16,7 +16,7 @@ pub fn run(args: &GraphArgs) -> Result<()> {
     let text = render(&loaded.task, format);
     match &args.out {
         Some(path) => std::fs::write(path, text).into_diagnostic()?,
-        None => print!("{text}"),
+        None => out!("{text}"),
     }
     Ok(())
 }

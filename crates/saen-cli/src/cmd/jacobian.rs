@@ -87,6 +87,6 @@ pub fn run(args: &JacobianArgs) -> Result<()> {
         let col: Vec<String> = (0..6).map(|r| format!("{:>9.5}", rows[r][c])).collect();
         let _ = writeln!(out, "  {name:<16} {}", col.join(" "));
     }
-    print!("{out}");
+    out!("{out}");
     Ok(())
 }

@@ -14,7 +14,7 @@ pub fn run(args: &ModelArgs) -> Result<()> {
     if args.json {
         parse::print_json(&to_json(&robot))
     } else {
-        print!("{}", to_text(&robot));
+        out!("{}", to_text(&robot));
         Ok(())
     }
 }

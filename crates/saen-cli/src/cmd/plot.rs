@@ -21,7 +21,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     }
     let files = saen_record::plot(&record, &args.out).map_err(|e| miette!("{e}"))?;
     for file in files {
-        println!("{}", file.display());
+        outln!("{}", file.display());
     }
     // Plots drawn without the messages that did not decode would look
     // like a run that did nothing: say so, and fail (issue 15).

@@ -56,7 +56,7 @@ pub fn run(args: &ReplayArgs) -> Result<ExitCode> {
     let summary =
         saen_live::replay(path, &bytes, &live, options, &stop).map_err(|e| miette!("{e}"))?;
     let live = live.finish();
-    println!(
+    outln!(
         "replay: {} messages over {:.2} s simulated ({} skipped){}{}",
         summary.messages,
         summary.sim_s,
@@ -72,9 +72,13 @@ pub fn run(args: &ReplayArgs) -> Result<ExitCode> {
             .map(|c| format!("; record cut: {c}"))
             .unwrap_or_default()
     );
-    println!(
+    outln!(
         "live: {} messages queued, {} dropped (oldest first, publisher behind), {} published, {} skin images, {} subscriptions",
-        live.queued, live.dropped, live.published, live.skin_images, live.subscriptions
+        live.queued,
+        live.dropped,
+        live.published,
+        live.skin_images,
+        live.subscriptions
     );
     Ok(ExitCode::SUCCESS)
 }

@@ -30,7 +30,7 @@ pub fn run(args: &SolveArgs) -> Result<()> {
     if args.json {
         parse::print_json(&s.to_json(&names))
     } else {
-        print!("{}", to_text(&s, &names));
+        out!("{}", to_text(&s, &names));
         Ok(())
     }
 }

@@ -28,7 +28,7 @@ pub fn variant_for_run(scenario: Scenario, variant: Option<u64>, seed: u64) -> S
         .iter()
         .map(|s| format!("{} {:.4}", s.name, s.value))
         .collect();
-    println!(
+    outln!(
         "variant {k} of seed {seed}: {}",
         if drawn.is_empty() {
             "the scenario has no [sweep] ranges".to_string()
@@ -285,12 +285,12 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
         }
     };
     let report = sweep(&make_task, &scenario, options, &on_done);
-    print!("{}", summary(args, &report));
+    out!("{}", summary(args, &report));
     if let Some(path) = &args.out {
         let text = serde_json::to_string_pretty(&to_json(args, &report)).into_diagnostic()?;
         std::fs::write(path, text + "\n")
             .map_err(|e| miette!("cannot write {}: {e}", path.display()))?;
-        println!("results: {}", path.display());
+        outln!("results: {}", path.display());
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -140,7 +140,7 @@ pub fn run(args: &TouchArgs) -> Result<()> {
     if args.json {
         parse::print_json(&to_json(&robot, readouts.as_ref()))
     } else {
-        print!("{}", to_text(&robot, readouts.as_ref()));
+        out!("{}", to_text(&robot, readouts.as_ref()));
         Ok(())
     }
 }

@@ -5,6 +5,7 @@ mod check;
 mod chopsticks;
 mod common;
 mod docs;
+mod fuzz;
 mod hardening;
 mod hardware;
 mod jacobian;

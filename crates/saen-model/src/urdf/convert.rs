@@ -192,17 +192,26 @@ fn joint_spec(
     })
 }
 
-fn attach_lines(problems: &mut [Problem], elements: &[ElementPos]) {
+fn attach_lines(problems: &mut [Problem], elements: &[ElementPos], text: &str) {
     for p in problems {
         let (tag, name) = match &p.element {
             Element::Link { name } => ("link", name),
             Element::Joint { name } => ("joint", name),
             Element::Robot => continue,
         };
-        p.line = elements
-            .iter()
-            .find(|e| e.tag == tag && &e.name == name)
-            .map(|e| e.line);
+        let Some(e) = elements.iter().find(|e| e.tag == tag && &e.name == name) else {
+            continue;
+        };
+        p.line = Some(e.line);
+        let Some((tags, attr)) = p.attribute else {
+            continue;
+        };
+        if let Some(off) = super::magnitude::locate(&text[e.range.clone()], tags, attr) {
+            let at = e.range.start + off;
+            let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+            p.line = Some(1 + text[..at].matches('\n').count());
+            p.col = Some(1 + text[line_start..at].chars().count());
+        }
     }
 }
 
@@ -229,12 +238,18 @@ pub fn model_from_urdf_str(text: &str, file: &str) -> Result<Model, ModelError> 
     let links: Vec<LinkSpec> = robot
         .links
         .iter()
-        .map(|l| link_spec(l, &mut problems))
+        .map(|l| {
+            super::magnitude::link(l, &mut problems);
+            link_spec(l, &mut problems)
+        })
         .collect();
     let joints: Vec<JointSpec> = robot
         .joints
         .iter()
-        .filter_map(|j| joint_spec(j, &elements, text, &mut problems))
+        .filter_map(|j| {
+            super::magnitude::joint(j, &mut problems);
+            joint_spec(j, &elements, text, &mut problems)
+        })
         .collect();
     let mut all = problems;
     match Model::from_specs(robot.name.clone(), links, joints) {
@@ -242,7 +257,7 @@ pub fn model_from_urdf_str(text: &str, file: &str) -> Result<Model, ModelError> 
         Ok(_) => {}
         Err(p) => all.extend(p),
     }
-    attach_lines(&mut all, &elements);
+    attach_lines(&mut all, &elements, text);
     all.sort_by_key(|p| p.line.unwrap_or(0));
     Err(ModelError::InvalidModel {
         file: file.to_string(),

@@ -82,7 +82,8 @@ fn between(t: &TableReader<'_>) -> Option<(AtIr, AtIr)> {
             span: items[i].span(),
         })
     };
-    Some((name(0)?, name(1)?))
+    let (a, b) = (name(0), name(1));
+    Some((a?, b?))
 }
 
 /// Reads the condition part of an event table (without `to`).
@@ -90,20 +91,30 @@ pub(crate) fn read_kind(t: &TableReader<'_>) -> Option<EventKindIr> {
     let kind_v = t.require("event")?;
     let kind = kind_v.str()?;
     let num = |key: &'static str| t.require(key).and_then(|v| v.f64());
+    // Every key is read before a bad one returns: one NaN must neither hide
+    // the event's other errors nor make its other keys look unknown.
+    let held = t.get("for").map(|v| v.non_negative());
     let out = match kind {
-        "ReachedToForce" => EventKindIr::ReachedToForce {
-            at: read_at(t)?,
-            force: num("force")?,
-        },
-        "ForceBelow" => EventKindIr::ForceBelow {
-            at: read_at(t)?,
-            force: num("force")?,
-        },
+        "ReachedToForce" => {
+            let (at, force) = (read_at(t), num("force"));
+            EventKindIr::ReachedToForce {
+                at: at?,
+                force: force?,
+            }
+        }
+        "ForceBelow" => {
+            let (at, force) = (read_at(t), num("force"));
+            EventKindIr::ForceBelow {
+                at: at?,
+                force: force?,
+            }
+        }
         "ReachedToPosition" => {
             let at = read_at(t);
-            let to = t.get("position").and_then(|v| v.vec3()).map(Point3::from);
-            let by = t.get("by").and_then(|v| v.vec3());
-            if to.is_some() == by.is_some() {
+            let position = t.get("position");
+            let by_v = t.get("by");
+            let tolerance = t.require("tolerance").and_then(|v| v.positive());
+            if position.is_some() == by_v.is_some() {
                 t.diags().error(
                     format!(
                         "`{}`: ReachedToPosition needs `position` or `by` (one of them)",
@@ -113,7 +124,12 @@ pub(crate) fn read_kind(t: &TableReader<'_>) -> Option<EventKindIr> {
                 );
                 return None;
             }
-            let tolerance = t.require("tolerance").and_then(|v| v.positive());
+            let to = position.and_then(|v| v.vec3()).map(Point3::from);
+            let by = by_v.and_then(|v| v.vec3());
+            if to.is_none() && by.is_none() {
+                // The value's own error is reported.
+                return None;
+            }
             EventKindIr::ReachedToPosition {
                 at: at?,
                 to,
@@ -125,11 +141,13 @@ pub(crate) fn read_kind(t: &TableReader<'_>) -> Option<EventKindIr> {
             after: t.require("after")?.non_negative()?,
         },
         "DistanceWatch" => {
-            let (a, b) = between(t)?;
+            let ab = between(t);
+            let distance = t.require("distance").and_then(|v| v.positive());
+            let (a, b) = ab?;
             EventKindIr::DistanceWatch {
                 a,
                 b,
-                distance: t.require("distance")?.positive()?,
+                distance: distance?,
             }
         }
         "WatchIntegratedError" => EventKindIr::WatchIntegratedError {
@@ -165,26 +183,30 @@ pub(crate) fn read_kind(t: &TableReader<'_>) -> Option<EventKindIr> {
             return None;
         }
     };
-    match t.get("for") {
+    match held {
         None => Some(out),
-        Some(v) => v.non_negative().map(|duration| EventKindIr::Held {
+        Some(d) => d.map(|duration| EventKindIr::Held {
             inner: Box::new(out),
             duration,
         }),
     }
 }
 
-/// Reads one entry of `events = [...]`.
-pub(crate) fn read_event(t: &TableReader<'_>) -> Option<EventIr> {
+/// Reads one entry of `events = [...]`. An event that does not read still
+/// gives its `to` (the error side), so that an unknown State is reported
+/// beside the event's other errors.
+pub(crate) fn read_event(t: &TableReader<'_>) -> Result<EventIr, Option<(String, Range<usize>)>> {
     let kind = read_kind(t);
     let to = t
         .require("to")
         .and_then(|v| v.str().map(|s| (s.to_string(), v.span())));
-    let (to, to_span) = to?;
-    Some(EventIr {
-        kind: kind?,
-        to,
-        to_span,
-        span: t.span(),
-    })
+    match (kind, to) {
+        (Some(kind), Some((to, to_span))) => Ok(EventIr {
+            kind,
+            to,
+            to_span,
+            span: t.span(),
+        }),
+        (_, to) => Err(to),
+    }
 }

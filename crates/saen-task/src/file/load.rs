@@ -31,6 +31,10 @@ pub(crate) struct StateIr {
     pub events: Vec<EventIr>,
     /// How many events the file lists (some may have failed to read).
     pub events_written: usize,
+    /// The `at` of points that failed to read, and the `to` of such events:
+    /// still checked, so that one bad value hides no unknown name.
+    pub unread_at: Vec<AtIr>,
+    pub unread_to: Vec<(String, Range<usize>)>,
 }
 
 /// A loaded task with what `saen check` and the CLI need besides the task.
@@ -110,9 +114,21 @@ fn read_states(root: &TableReader<'_>) -> Vec<StateIr> {
             .unwrap_or("")
             .to_string();
         let terminal = t.get("terminal").and_then(|v| v.bool()).unwrap_or(false);
-        let points = t.tables("points").iter().filter_map(read_point).collect();
+        let (mut points, mut unread_at) = (Vec::new(), Vec::new());
+        for p in t.tables("points").iter().map(read_point) {
+            match p {
+                Ok(p) => points.push(p),
+                Err(at) => unread_at.extend(at),
+            }
+        }
         let tables = t.tables("events");
-        let events = tables.iter().filter_map(read_event).collect();
+        let (mut events, mut unread_to) = (Vec::new(), Vec::new());
+        for e in tables.iter().map(read_event) {
+            match e {
+                Ok(e) => events.push(e),
+                Err(to) => unread_to.extend(to),
+            }
+        }
         out.push(StateIr {
             name: name.to_string(),
             name_span,
@@ -121,6 +137,8 @@ fn read_states(root: &TableReader<'_>) -> Vec<StateIr> {
             points,
             events,
             events_written: tables.len(),
+            unread_at,
+            unread_to,
         });
     }
     if out.is_empty() {
@@ -250,6 +268,12 @@ fn assemble(
             if let Some(ix) = resolve_at(&mut b, &p.at, diags) {
                 b.point(StateId(i), ix, p.reference.clone()).weight = p.weight;
             }
+        }
+        for at in &s.unread_at {
+            resolve_at(&mut b, at, diags);
+        }
+        for (to, span) in &s.unread_to {
+            state_ref(to, span, states, diags);
         }
         for e in &s.events {
             let to = state_ref(&e.to, &e.to_span, states, diags);

@@ -6,6 +6,7 @@ use nalgebra::{Point3, Rotation3, Vector3};
 use saen_model::config::{TableReader, Value};
 
 use super::gains::{gain, weight};
+use crate::Gain;
 use crate::action::{OrientationGoal, PointReference, PositionGoal};
 
 /// Where a point or event is on the hand, as written.
@@ -140,14 +141,38 @@ fn orientation(t: &TableReader<'_>) -> Option<OrientationGoal> {
     Some(OrientationGoal::Free)
 }
 
+/// An optional gain: `Some(None)` when absent, `None` when unreadable.
+fn optional_gain(t: &TableReader<'_>, key: &'static str) -> Option<Option<Gain>> {
+    match t.get(key) {
+        Some(v) => gain(&v).map(Some),
+        None => Some(None),
+    }
+}
+
 fn duration(t: &TableReader<'_>, default: f64) -> Option<f64> {
     t.get("duration")
         .map_or(Some(default), |v| v.non_negative())
 }
 
 /// Reads one entry of `points = [...]`.
-pub(crate) fn read_point(t: &TableReader<'_>) -> Option<PointIr> {
+///
+/// A point that does not read still gives its `at` (the second half), so
+/// that an unknown location is reported beside the point's other errors.
+pub(crate) fn read_point(t: &TableReader<'_>) -> Result<PointIr, Option<AtIr>> {
     let at = read_at(t);
+    match (at, read_reference(t)) {
+        (Some(at), Some((reference, weight))) => Ok(PointIr {
+            at,
+            reference,
+            weight,
+            span: t.span(),
+        }),
+        (at, _) => Err(at),
+    }
+}
+
+/// A point's reference and weight.
+fn read_reference(t: &TableReader<'_>) -> Option<(PointReference, Option<[f64; 6]>)> {
     let kinds: Vec<&str> = ["position", "by", "velocity", "angular", "force"]
         .into_iter()
         .filter(|k| t.has(k))
@@ -169,62 +194,60 @@ pub(crate) fn read_point(t: &TableReader<'_>) -> Option<PointIr> {
             .error(format!("`{}`: {msg}", t.path()), Some(t.span()));
         return None;
     }
+    // Every key is read before any failure returns, so that one bad value
+    // (a NaN position) neither hides the point's other errors nor makes its
+    // other keys look unknown.
     let reference = if is_position {
         let goal = match (t.get("position"), t.get("by")) {
-            (Some(p), None) => PositionGoal::To(Point3::from(p.vec3()?)),
-            (None, Some(b)) => PositionGoal::By(b.vec3()?),
+            (Some(p), None) => p.vec3().map(|p| PositionGoal::To(Point3::from(p))),
+            (None, Some(b)) => b.vec3().map(PositionGoal::By),
             _ => {
                 t.diags().error(
                     format!("`{}`: give `position` or `by`, not both", t.path()),
                     Some(t.span()),
                 );
-                return None;
+                None
             }
         };
-        let end_velocity = match t.get("end_velocity") {
-            Some(v) => v.vec3()?,
-            None => Vector3::zeros(),
-        };
-        PointReference::Position {
-            goal,
-            orientation: orientation(t)?,
-            end_velocity,
-            duration: duration(t, 1.0)?,
-            kp: match t.get("kp") {
-                Some(v) => Some(gain(&v)?),
-                None => None,
-            },
-        }
+        let end_velocity = t
+            .get("end_velocity")
+            .map_or(Some(Vector3::zeros()), |v| v.vec3());
+        let orientation = orientation(t);
+        let duration = duration(t, 1.0);
+        let kp = optional_gain(t, "kp");
+        Some(PointReference::Position {
+            goal: goal?,
+            orientation: orientation?,
+            end_velocity: end_velocity?,
+            duration: duration?,
+            kp: kp?,
+        })
     } else if is_velocity {
-        PointReference::Velocity {
-            linear: match t.get("velocity") {
-                Some(v) => Some(v.vec3()?),
-                None => None,
-            },
-            angular: match t.get("angular") {
-                Some(v) => Some(v.vec3()?),
-                None => None,
-            },
-            ramp: t.get("ramp").map_or(Some(0.0), |v| v.non_negative())?,
-        }
+        // `Some(None)` when absent, `None` when unreadable.
+        let vector = |key: &'static str| match t.get(key) {
+            Some(v) => v.vec3().map(Some),
+            None => Some(None),
+        };
+        let (linear, angular) = (vector("velocity"), vector("angular"));
+        let ramp = t.get("ramp").map_or(Some(0.0), |v| v.non_negative());
+        Some(PointReference::Velocity {
+            linear: linear?,
+            angular: angular?,
+            ramp: ramp?,
+        })
     } else {
-        PointReference::Force {
-            force: t.get("force")?.f64()?,
-            duration: duration(t, 0.0)?,
-            kf: match t.get("kf") {
-                Some(v) => Some(gain(&v)?),
-                None => None,
-            },
-        }
+        let force = t.get("force").and_then(|v| v.f64());
+        let duration = duration(t, 0.0);
+        let kf = optional_gain(t, "kf");
+        Some(PointReference::Force {
+            force: force?,
+            duration: duration?,
+            kf: kf?,
+        })
     };
     let weight = match t.get("weight") {
-        Some(v) => Some(weight(&v)?),
-        None => None,
+        Some(v) => weight(&v).map(Some),
+        None => Some(None),
     };
-    Some(PointIr {
-        at: at?,
-        reference,
-        weight,
-        span: t.span(),
-    })
+    Some((reference?, weight?))
 }

@@ -48,7 +48,7 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode> {
             Verdict::Errors => bad += 1,
         }
     }
-    println!(
+    outln!(
         "{}: {} file(s) checked: {ok} ok, {bad} with errors; {skipped} skipped",
         args.task.display(),
         ok + bad

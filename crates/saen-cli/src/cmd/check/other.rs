@@ -13,7 +13,7 @@ use super::kind::FileKind;
 pub fn robot(path: &Path, kind: FileKind) -> Verdict {
     match Robot::from_path(path) {
         Ok(r) => {
-            println!(
+            outln!(
                 "{}: ok — {} `{}`: {} DOF, {} links, {} locations, {} taxels",
                 path.display(),
                 kind.name(),
@@ -41,7 +41,7 @@ pub fn robot(path: &Path, kind: FileKind) -> Verdict {
 pub fn touch_settings(path: &Path, text: String) -> Verdict {
     match TouchConfig::from_toml(&Source::new(path.display().to_string(), text)) {
         Ok(_) => {
-            println!("{}: ok — touch settings", path.display());
+            outln!("{}: ok — touch settings", path.display());
             Verdict::Ok
         }
         Err(TouchError::Config { diagnostics }) => {

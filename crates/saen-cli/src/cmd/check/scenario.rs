@@ -77,7 +77,7 @@ fn verdict(path: &Path, s: &Scenario, robot: &Robot, states: &[&str]) -> Verdict
         eprintln!("{}: {errors} error(s)", path.display());
         return Verdict::Errors;
     }
-    println!(
+    outln!(
         "{}: ok — scenario `{}`: robot {}, {} environment bodies, {} objects, {} operator steps, {} metrics",
         path.display(),
         s.name,

@@ -1,9 +1,9 @@
 //! `saen check` on a task file: load and validate it (every problem at
 //! once), then the scenario it names, checked against the task.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use saen_model::config::Severity;
+use saen_model::config::{Collector, Severity, Source, TableReader, parse_document};
 use saen_task::TaskError;
 use saen_task::file::load_task;
 
@@ -22,7 +22,7 @@ pub fn check(path: &Path) -> Verdict {
             let t = &loaded.task;
             let events: usize = t.states.iter().map(|s| s.events.entries.len()).sum();
             let points: usize = t.states.iter().map(|s| s.action.points.len()).sum();
-            println!(
+            outln!(
                 "{}: ok — {} states, {} control points, {} events, {} locations on {} ({} DOF); {} warning(s)",
                 path.display(),
                 t.states.len(),
@@ -33,7 +33,7 @@ pub fn check(path: &Path) -> Verdict {
                 t.robot.model.dof(),
                 warnings.items.len()
             );
-            print!("{}", bare_skin_listing(&t.robot));
+            out!("{}", bare_skin_listing(&t.robot));
             match &t.scenario {
                 Some(s) => scenario::check_for_task(s, t),
                 None => Verdict::Ok,
@@ -51,6 +51,11 @@ pub fn check(path: &Path) -> Verdict {
                 "{}: {errors} error(s), {warnings} warning(s)",
                 path.display()
             );
+            // Every problem at once across the files: the scenario the task
+            // names is checked on its own even though the task failed.
+            if let Some(s) = scenario_named(&diagnostics.source, path) {
+                scenario::check(&s);
+            }
             Verdict::Errors
         }
         Err(e) => {
@@ -58,6 +63,17 @@ pub fn check(path: &Path) -> Verdict {
             Verdict::Errors
         }
     }
+}
+
+/// The scenario file a task's text names (`scenario = "…"`, relative to the
+/// task), read without the rest of the task.
+fn scenario_named(source: &Source, task: &Path) -> Option<PathBuf> {
+    let diags = Collector::new();
+    let doc = parse_document(source, &diags);
+    let root = TableReader::root(&doc, &diags);
+    let name = root.get("scenario")?.str()?.to_string();
+    let path = task.parent().unwrap_or(Path::new(".")).join(name);
+    path.is_file().then_some(path)
 }
 
 /// Where the task's robot has no taxels: contacts there are not sensed, and

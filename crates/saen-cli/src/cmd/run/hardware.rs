@@ -93,12 +93,12 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
     );
     let how = plant.close();
     let end = result.map_err(|e| miette!("{e} (exit: {how})"))?;
-    print!(
+    out!(
         "{}",
         saen_session::summary::text(&runner, &end, &[], "", "on the hand")
     );
     let timing = plant.timing();
-    println!("overruns: {} of {} cycles", timing.overruns, end.cycles);
+    outln!("overruns: {} of {} cycles", timing.overruns, end.cycles);
     if let Some(trip) = plant.tripped() {
         eprintln!("error: safe hold: {trip}");
     }

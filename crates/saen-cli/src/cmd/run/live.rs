@@ -57,8 +57,12 @@ pub fn finish(live: Option<Live>) {
 }
 
 fn print_summary(s: &LiveSummary) {
-    println!(
+    outln!(
         "live: {} messages queued, {} dropped (oldest first, publisher behind), {} published, {} skin images, {} subscriptions",
-        s.queued, s.dropped, s.published, s.skin_images, s.subscriptions
+        s.queued,
+        s.dropped,
+        s.published,
+        s.skin_images,
+        s.subscriptions
     );
 }

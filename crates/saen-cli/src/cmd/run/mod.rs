@@ -118,7 +118,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         observers,
     )
     .map_err(|e| miette!("{e}"))?;
-    print!(
+    out!(
         "{}",
         saen_session::summary::text(
             &runner,
@@ -133,7 +133,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         .as_ref()
         .filter(|o| !o.items.is_empty())
     {
-        print!("{outcomes}");
+        out!("{outcomes}");
     }
     live::finish(live);
     let summary = sim_observer
@@ -152,7 +152,7 @@ fn finish(
     record_path: Option<&std::path::Path>,
 ) -> Result<ExitCode> {
     if let Some(s) = summary {
-        println!(
+        outln!(
             "record: {} ({} messages, {} chunks)",
             s.path.display(),
             s.messages,
@@ -161,7 +161,7 @@ fn finish(
     }
     if let (Some(dir), Some(path)) = (&args.plots, record_path) {
         let files = saen_record::plot_record(path, dir).map_err(|e| miette!("{e}"))?;
-        println!("plots: {} files in {}", files.len(), dir.display());
+        outln!("plots: {} files in {}", files.len(), dir.display());
     }
     Ok(if let Some(e) = &end.failure {
         // The summary (stdout) says how the run ended; the error is an error.
