@@ -2,6 +2,7 @@
 //! resolve robot, locations and States through the [`TaskBuilder`], then
 //! check the network. Every problem of every phase is reported together.
 
+use std::collections::HashMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -223,17 +224,38 @@ fn build_event(b: &mut TaskBuilder, k: &EventKindIr, diags: &Collector) -> Optio
     })
 }
 
+/// State names to their index, built once: a linear search per `to` made
+/// loading quadratic in the number of States (issue 15: 40,000 States took
+/// 5.8 s).
+pub(crate) struct StateIndex<'a> {
+    states: &'a [StateIr],
+    by_name: HashMap<&'a str, usize>,
+}
+
+impl<'a> StateIndex<'a> {
+    pub(crate) fn new(states: &'a [StateIr]) -> Self {
+        // Reversed, so that the first of two equal names wins.
+        let by_name = states
+            .iter()
+            .enumerate()
+            .rev()
+            .map(|(i, s)| (s.name.as_str(), i))
+            .collect();
+        Self { states, by_name }
+    }
+}
+
 fn state_ref(
     name: &str,
     span: &Range<usize>,
-    states: &[StateIr],
+    index: &StateIndex<'_>,
     diags: &Collector,
 ) -> Option<StateId> {
-    if let Some(i) = states.iter().position(|s| s.name == name) {
+    if let Some(&i) = index.by_name.get(name) {
         return Some(StateId(i));
     }
     let mut d = Diagnostic::error(format!("unknown state `{name}`"), Some(span.clone()));
-    if let Some(s) = did_you_mean(name, states.iter().map(|s| s.name.as_str())) {
+    if let Some(s) = did_you_mean(name, index.states.iter().map(|s| s.name.as_str())) {
         d = d.with_help(format!("did you mean `{s}`?"));
     }
     diags.push(d);
@@ -263,6 +285,7 @@ fn assemble(
         };
         b.describe(id, &s.description);
     }
+    let index = StateIndex::new(states);
     for (i, s) in states.iter().enumerate() {
         for p in &s.points {
             if let Some(ix) = resolve_at(&mut b, &p.at, diags) {
@@ -273,10 +296,10 @@ fn assemble(
             resolve_at(&mut b, at, diags);
         }
         for (to, span) in &s.unread_to {
-            state_ref(to, span, states, diags);
+            state_ref(to, span, &index, diags);
         }
         for e in &s.events {
-            let to = state_ref(&e.to, &e.to_span, states, diags);
+            let to = state_ref(&e.to, &e.to_span, &index, diags);
             let ev = build_event(&mut b, &e.kind, diags);
             if let (Some(to), Some(ev)) = (to, ev) {
                 b.on_boxed(StateId(i), ev, to);
@@ -330,7 +353,7 @@ pub fn load_task_str(
     // An unknown start is reported; the first State stands in so that the
     // rest of the file is still checked.
     let start = match &start_ref {
-        Some((n, span)) => state_ref(n, span, &states, &diags),
+        Some((n, span)) => state_ref(n, span, &StateIndex::new(&states), &diags),
         None => None,
     }
     .or((!states.is_empty()).then_some(StateId(0)));
