@@ -175,6 +175,35 @@ impl Controller {
         Ok(id)
     }
 
+    /// Adds control points in one go (ids in order from the current count)
+    /// and plans once: `n` points cost O(n), where `n` calls of
+    /// [`add_point`](Self::add_point) re-plan `n` times, O(n²) (issue 15:
+    /// `saen solve` with 16,000 points took 14 s). Nothing is added on an
+    /// error. Allocates (set-up).
+    pub fn add_points(
+        &mut self,
+        points: impl IntoIterator<Item = ControlPoint>,
+    ) -> Result<std::ops::Range<usize>, ControlError> {
+        let first = self.slots.len();
+        for point in points {
+            let id = self.slots.len();
+            let checked = point
+                .check(id)
+                .and_then(|()| Ok(self.model.check_link(point.site.body_point().link)?));
+            if let Err(e) = checked {
+                self.slots.truncate(first);
+                return Err(e);
+            }
+            self.slots.push(Slot {
+                cp: point,
+                group: 0,
+                force_index: None,
+            });
+        }
+        self.plan();
+        Ok(first..self.slots.len())
+    }
+
     /// Removes every control point.
     pub fn clear(&mut self) {
         self.slots.clear();

@@ -489,6 +489,7 @@ pub fn prepare(robot: &Robot, req: &Request) -> Result<Prepared, RequestError> {
     let mut controller = Controller::new(Arc::clone(m), config(&req.options)?)?;
     let mut forces = Vec::new();
     let mut labels = Vec::new();
+    let mut cps = Vec::with_capacity(req.points.len());
     for (index, p) in req.points.iter().enumerate() {
         let site = site(robot, index, &p.at)?;
         let reference = reference(index, p)?;
@@ -516,9 +517,11 @@ pub fn prepare(robot: &Robot, req: &Request) -> Result<Prepared, RequestError> {
             finite(|| format!("points[{index}].weight"), &w)?;
             cp = cp.with_weight(w);
         }
-        controller.add_point(cp)?;
+        cps.push(cp);
         labels.push(p.at.clone());
     }
+    // Planned once for all points (one by one is quadratic in points).
+    controller.add_points(cps)?;
     let force_sites: Vec<&str> = req
         .points
         .iter()

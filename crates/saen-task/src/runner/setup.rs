@@ -81,6 +81,7 @@ fn controllers(task: &Task) -> Result<Vec<StateCtl>, RunError> {
             .map_err(|e| setup_err(task, id, e))?;
         let mut points = Vec::new();
         let mut force_locs = Vec::new();
+        let mut cps = Vec::new();
         for p in &task.state(id).action.points {
             let loc = task.locations.get(p.at);
             let named = task.robot.hand.location(&loc.name).is_some();
@@ -95,9 +96,11 @@ fn controllers(task: &Task) -> Result<Vec<StateCtl>, RunError> {
                 },
             };
             let cp = ControlPoint::new(site(loc, named), reference).with_weight(p.weight());
-            c.add_point(cp).map_err(|e| setup_err(task, id, e))?;
+            cps.push(cp);
             points.push(p.at);
         }
+        // Planned once (one by one is quadratic in a State's points).
+        c.add_points(cps).map_err(|e| setup_err(task, id, e))?;
         let n_force = force_locs.len();
         out.push(StateCtl {
             controller: c,
