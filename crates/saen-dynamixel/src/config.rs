@@ -377,7 +377,7 @@ struct HardwareConfigParts {
 impl HardwareConfig {
     /// Reads and checks a hardware file.
     pub fn load(path: &Path) -> Result<Self, HardwareError> {
-        let text = std::fs::read_to_string(path).map_err(|source| HardwareError::Io {
+        let text = saen_model::config::read_text(path).map_err(|source| HardwareError::Io {
             path: path.to_path_buf(),
             source,
         })?;

@@ -109,5 +109,8 @@ fn setup_bytes(n: usize) -> usize {
 /// for 300 points, 2.19 GB for 3000).
 fn issue_15_setting_up_many_points_is_linear() {
     let (small, large) = (setup_bytes(300), setup_bytes(3000));
-    assert!(large < 30 * small, "300 points: {small} B, 3000 points: {large} B");
+    assert!(
+        large < 30 * small,
+        "300 points: {small} B, 3000 points: {large} B"
+    );
 }

@@ -56,6 +56,7 @@ struct Counts {
     ran: usize,
     run_error: usize,
     run_errors: Vec<String>,
+    rejections: Vec<String>,
     slowest: Duration,
 }
 
@@ -121,7 +122,13 @@ fn campaign(
                     shown()
                 )));
             }
-            Ok(Outcome::Rejected(_)) => c.rejected += 1,
+            Ok(Outcome::Rejected(m)) => {
+                c.rejected += 1;
+                if c.rejections.len() < 3 {
+                    let first = m.lines().find(|l| l.contains("error")).unwrap_or("");
+                    c.rejections.push(first.trim().to_string());
+                }
+            }
             Ok(Outcome::Ran) => c.ran += 1,
             Ok(Outcome::RunError(m)) => {
                 c.run_error += 1;
@@ -147,6 +154,9 @@ fn campaign(
         c.slowest.as_secs_f64() * 1e3,
         started.elapsed().as_secs_f64()
     );
+    for m in &c.rejections {
+        println!("  rejected, e.g.: {m}");
+    }
     for m in &c.run_errors {
         println!("  run error: {m}");
     }

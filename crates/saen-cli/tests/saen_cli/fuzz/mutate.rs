@@ -123,7 +123,7 @@ fn swapped(v: &Tree, pick: u8) -> Tree {
 fn extreme(v: &Tree, pick: u8) -> Tree {
     let i = pick as usize;
     match v {
-        Tree::Int(_) if i % 2 == 0 => Tree::Int(EXTREME_INT[(i / 2) % EXTREME_INT.len()]),
+        Tree::Int(_) if i.is_multiple_of(2) => Tree::Int(EXTREME_INT[(i / 2) % EXTREME_INT.len()]),
         Tree::Array(a) if !a.is_empty() => {
             // One element of a vector extreme, the others kept.
             let mut a = a.clone();

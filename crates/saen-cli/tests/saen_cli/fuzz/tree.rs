@@ -274,7 +274,7 @@ fn shipped_files_round_trip() {
             .partition(|(_, v)| !matches!(v, Tree::Table(_)));
         plain.extend(tables);
         assert_eq!(Tree::from_toml(&t.to_toml()), Tree::Table(plain), "{f}");
-        assert_eq!(t.node(t.count() - 1).is_some(), true);
+        assert!(t.node(t.count() - 1).is_some());
         assert!(t.node(t.count()).is_none());
     }
     let text =
