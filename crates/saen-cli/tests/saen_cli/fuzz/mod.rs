@@ -125,7 +125,11 @@ fn campaign(
             Ok(Outcome::Rejected(m)) => {
                 c.rejected += 1;
                 if c.rejections.len() < 3 {
-                    let first = m.lines().find(|l| l.contains("error")).unwrap_or("");
+                    let first = m
+                        .lines()
+                        .find(|l| l.contains("error"))
+                        .or_else(|| m.lines().next())
+                        .unwrap_or("");
                     c.rejections.push(first.trim().to_string());
                 }
             }
