@@ -2,6 +2,7 @@
 //! resolve robot, locations and States through the [`TaskBuilder`], then
 //! check the network. Every problem of every phase is reported together.
 
+use std::collections::HashMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -31,6 +32,10 @@ pub(crate) struct StateIr {
     pub events: Vec<EventIr>,
     /// How many events the file lists (some may have failed to read).
     pub events_written: usize,
+    /// The `at` of points that failed to read, and the `to` of such events:
+    /// still checked, so that one bad value hides no unknown name.
+    pub unread_at: Vec<AtIr>,
+    pub unread_to: Vec<(String, Range<usize>)>,
 }
 
 /// A loaded task with what `saen check` and the CLI need besides the task.
@@ -110,9 +115,21 @@ fn read_states(root: &TableReader<'_>) -> Vec<StateIr> {
             .unwrap_or("")
             .to_string();
         let terminal = t.get("terminal").and_then(|v| v.bool()).unwrap_or(false);
-        let points = t.tables("points").iter().filter_map(read_point).collect();
+        let (mut points, mut unread_at) = (Vec::new(), Vec::new());
+        for p in t.tables("points").iter().map(read_point) {
+            match p {
+                Ok(p) => points.push(p),
+                Err(at) => unread_at.extend(at),
+            }
+        }
         let tables = t.tables("events");
-        let events = tables.iter().filter_map(read_event).collect();
+        let (mut events, mut unread_to) = (Vec::new(), Vec::new());
+        for e in tables.iter().map(read_event) {
+            match e {
+                Ok(e) => events.push(e),
+                Err(to) => unread_to.extend(to),
+            }
+        }
         out.push(StateIr {
             name: name.to_string(),
             name_span,
@@ -121,6 +138,8 @@ fn read_states(root: &TableReader<'_>) -> Vec<StateIr> {
             points,
             events,
             events_written: tables.len(),
+            unread_at,
+            unread_to,
         });
     }
     if out.is_empty() {
@@ -205,17 +224,38 @@ fn build_event(b: &mut TaskBuilder, k: &EventKindIr, diags: &Collector) -> Optio
     })
 }
 
+/// State names to their index, built once: a linear search per `to` made
+/// loading quadratic in the number of States (issue 15: 40,000 States took
+/// 5.8 s).
+pub(crate) struct StateIndex<'a> {
+    states: &'a [StateIr],
+    by_name: HashMap<&'a str, usize>,
+}
+
+impl<'a> StateIndex<'a> {
+    pub(crate) fn new(states: &'a [StateIr]) -> Self {
+        // Reversed, so that the first of two equal names wins.
+        let by_name = states
+            .iter()
+            .enumerate()
+            .rev()
+            .map(|(i, s)| (s.name.as_str(), i))
+            .collect();
+        Self { states, by_name }
+    }
+}
+
 fn state_ref(
     name: &str,
     span: &Range<usize>,
-    states: &[StateIr],
+    index: &StateIndex<'_>,
     diags: &Collector,
 ) -> Option<StateId> {
-    if let Some(i) = states.iter().position(|s| s.name == name) {
+    if let Some(&i) = index.by_name.get(name) {
         return Some(StateId(i));
     }
     let mut d = Diagnostic::error(format!("unknown state `{name}`"), Some(span.clone()));
-    if let Some(s) = did_you_mean(name, states.iter().map(|s| s.name.as_str())) {
+    if let Some(s) = did_you_mean(name, index.states.iter().map(|s| s.name.as_str())) {
         d = d.with_help(format!("did you mean `{s}`?"));
     }
     diags.push(d);
@@ -245,14 +285,21 @@ fn assemble(
         };
         b.describe(id, &s.description);
     }
+    let index = StateIndex::new(states);
     for (i, s) in states.iter().enumerate() {
         for p in &s.points {
             if let Some(ix) = resolve_at(&mut b, &p.at, diags) {
                 b.point(StateId(i), ix, p.reference.clone()).weight = p.weight;
             }
         }
+        for at in &s.unread_at {
+            resolve_at(&mut b, at, diags);
+        }
+        for (to, span) in &s.unread_to {
+            state_ref(to, span, &index, diags);
+        }
         for e in &s.events {
-            let to = state_ref(&e.to, &e.to_span, states, diags);
+            let to = state_ref(&e.to, &e.to_span, &index, diags);
             let ev = build_event(&mut b, &e.kind, diags);
             if let (Some(to), Some(ev)) = (to, ev) {
                 b.on_boxed(StateId(i), ev, to);
@@ -306,7 +353,7 @@ pub fn load_task_str(
     // An unknown start is reported; the first State stands in so that the
     // rest of the file is still checked.
     let start = match &start_ref {
-        Some((n, span)) => state_ref(n, span, &states, &diags),
+        Some((n, span)) => state_ref(n, span, &StateIndex::new(&states), &diags),
         None => None,
     }
     .or((!states.is_empty()).then_some(StateId(0)));
