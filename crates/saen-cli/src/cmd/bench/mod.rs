@@ -118,7 +118,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                 let (entry, text) = control::control(args, &robot, n)?;
                 results.push(entry);
                 if !args.json {
-                    print!("{text}");
+                    out!("{text}");
                 }
                 continue;
             }
@@ -153,7 +153,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     if !args.json
         && let Some([a, b, c]) = load_average()
     {
-        println!("load average {a:.2} {b:.2} {c:.2}");
+        outln!("load average {a:.2} {b:.2} {c:.2}");
     }
     if let Some(path) = &args.out {
         std::fs::write(
