@@ -9,8 +9,9 @@
 //! ([`solve`]), tasks loaded from files or built State by State like
 //! `saen_task::TaskBuilder`, with events written in Python ([`task`],
 //! [`event`]), `saen check` diagnostics as objects ([`check`]), a run in the
-//! embedded simulator with its channels as numpy arrays ([`run`]), and run
-//! records read back into numpy arrays ([`record`]).
+//! embedded simulator with its channels as numpy arrays ([`run`]), run
+//! records read back into numpy arrays ([`record`]), and the variants and
+//! report of `saen sweep` for `python -m saen.sweep` on Ray ([`sweep`]).
 //!
 //! What it is not: a second implementation. Every number comes from the
 //! same library calls the `saen` CLI makes, so the bindings agree with
@@ -24,9 +25,9 @@ mod error;
 mod event;
 mod model;
 mod record;
-mod record_run;
 mod run;
 mod solve;
+mod sweep;
 mod task;
 
 use pyo3::prelude::*;
@@ -60,6 +61,11 @@ fn _saen(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::Transition>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_class::<record::Record>()?;
+    m.add_class::<sweep::PyVariantRun>()?;
+    m.add_class::<sweep::PySweepReport>()?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_check, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_variant, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_report, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

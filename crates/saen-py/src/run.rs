@@ -1,59 +1,30 @@
 //! `saen.run`: a task in the embedded simulator (rapier3d plant, simulated
 //! touch skin), as `saen run` does it, with the channels kept as numpy
 //! arrays. The GIL is released while the simulation runs; Python events
-//! re-take it for their call, and Ctrl-C is checked every 200 cycles.
+//! re-take it for their call, and Ctrl-C is checked every 200 cycles. The
+//! loop is `saen_session::run_session`, the one `saen run` runs.
 
 use std::path::PathBuf;
-use std::time::Instant;
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use saen_record::RecordSummary;
+use saen_record::{BodyPose, ObjectJoint, RecordConfig, RecordError, RunInfo};
+use saen_session::{
+    CycleView, Observer, ObserverError, Recording, SessionEnd, SessionOptions, StopFlag, Watched,
+    run_session,
+};
 use saen_sim::{Scenario, ScenarioError, Sim, SimConfig, SimPlant};
 use saen_task::plant::Plant;
-use saen_task::runner::{CycleOutcome, RunEnd, Runner, RunnerOptions};
-use saen_task::{ForceReading, LocationIx};
+use saen_task::runner::{RunEnd, Runner, RunnerOptions};
 use saen_touch::SensorConfig;
 
 use crate::error::{file_err, saen_err};
 use crate::event::ErrorSlot;
-use crate::record_run::Recording;
 use crate::task::Task;
 
-/// The task locations whose force some event reads, in first-use order
-/// (what `saen run` shows and records as watched forces).
-pub struct Watched {
-    pub names: Vec<String>,
-    ixs: Vec<LocationIx>,
-}
-
-impl Watched {
-    fn new(runner: &Runner) -> Self {
-        let task = runner.task();
-        let mut ixs: Vec<LocationIx> = Vec::new();
-        for s in &task.states {
-            for e in &s.events.entries {
-                for ix in e.event.force_locations() {
-                    if !ixs.contains(&ix) {
-                        ixs.push(ix);
-                    }
-                }
-            }
-        }
-        let names = ixs.iter().map(|ix| task.location_name(*ix)).collect();
-        Self { names, ixs }
-    }
-
-    /// Force at the `k`-th watched location this cycle (NaN: no data).
-    pub fn force(&self, runner: &Runner, k: usize) -> f64 {
-        match runner.forces()[self.ixs[k].index()] {
-            ForceReading::Force(f) => f,
-            ForceReading::NoData => f64::NAN,
-        }
-    }
-}
+const WHO: &str = "run record";
 
 /// Per-cycle channels, preallocated for the whole run.
 struct Channels {
@@ -92,93 +63,101 @@ impl Channels {
     }
 }
 
-/// How a run ended, besides its channels.
-struct Ending {
-    end: RunEnd,
-    failure: Option<String>,
-    interrupt: Option<PyErr>,
-    wall_s: f64,
+/// What `saen.run` watches on the session (`saen_session::run_session`, the
+/// loop `saen run` uses): the channels, the scenario's metrics, the record
+/// (the session's [`Recording`] plus the scenario's bodies), and the two
+/// reasons to stop early that only Python has — an exception in a Python
+/// event and Ctrl-C (checked every 200 cycles) — which raise the session's
+/// stop flag.
+struct PyObserver {
+    ch: Channels,
+    watched: Watched,
+    recording: Option<Recording>,
+    objects_every: u64,
     metrics: Vec<(String, f64)>,
     metric_history: Vec<(f64, String, f64)>,
-    record: Option<RecordSummary>,
+    slot: ErrorSlot,
+    stop: StopFlag,
+    interrupt: Option<PyErr>,
 }
 
-/// The control loop: steps until `until`, a terminal State, an error, an
-/// exception in a Python event or Ctrl-C.
-fn simulate(
-    runner: &mut Runner,
-    plant: &mut SimPlant,
-    until: f64,
-    mut recording: Option<Recording>,
-    watched: &Watched,
-    slot: &ErrorSlot,
-    ch: &mut Channels,
-) -> Result<Ending, String> {
-    let wall = Instant::now();
-    let mut end = RunEnd::TimeLimit;
-    let (mut failure, mut interrupt) = (None, None);
-    let mut metrics: Vec<(String, f64)> = Vec::new();
-    let mut metric_history = Vec::new();
-    let mut k: u64 = 0;
-    while runner.time() < until - 1e-9 {
-        let outcome = runner.step(plant);
-        k += 1;
-        ch.push(runner, watched);
-        if let Some(rec) = recording.as_mut() {
-            rec.cycle(runner, plant, watched, k)?;
-        }
-        for (name, value) in plant.sim().metrics() {
-            let changed = match metrics.iter_mut().find(|(n, _)| n == name) {
+impl PyObserver {
+    /// The scenario's bodies and object joints, on `/saen/objects`.
+    fn objects(&mut self, t: f64, sim: &Sim) -> Result<(), RecordError> {
+        let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) else {
+            return Ok(());
+        };
+        let poses = sim.object_poses();
+        let bodies: Vec<BodyPose<'_>> = poses
+            .iter()
+            .map(|(name, iso)| BodyPose::from_isometry(name, iso))
+            .collect();
+        let joints = sim.object_joints();
+        let joints: Vec<ObjectJoint<'_>> = joints
+            .iter()
+            .map(|j| ObjectJoint {
+                name: &j.name,
+                angle: j.angle,
+            })
+            .collect();
+        rec.objects(t, &bodies, &joints)
+    }
+
+    /// Keeps each metric's last value; a change goes to the history and the record.
+    fn metrics(&mut self, t: f64, sim: &Sim) -> Result<(), RecordError> {
+        for (name, value) in sim.metrics() {
+            let changed = match self.metrics.iter_mut().find(|(n, _)| n == name) {
                 Some((_, v)) if *v == value || (v.is_nan() && value.is_nan()) => false,
                 Some((_, v)) => {
                     *v = value;
                     true
                 }
                 None => {
-                    metrics.push((name.to_string(), value));
+                    self.metrics.push((name.to_string(), value));
                     true
                 }
             };
             if changed {
-                metric_history.push((plant.time(), name.to_string(), value));
-                if let Some(rec) = recording.as_mut() {
-                    rec.metric(plant.time(), name, value)?;
+                self.metric_history.push((t, name.to_string(), value));
+                if let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) {
+                    rec.metric(t, name, value)?;
                 }
             }
         }
-        match outcome {
-            Ok(CycleOutcome::Finished) => {
-                end = RunEnd::Terminal(runner.current());
-                break;
-            }
-            Ok(CycleOutcome::Running) => {}
-            Err(e) => {
-                failure = Some(e.to_string());
-                break;
-            }
+        Ok(())
+    }
+}
+
+impl Observer<SimPlant> for PyObserver {
+    fn cycle(&mut self, c: &CycleView<'_, SimPlant>) -> Result<(), ObserverError> {
+        let err = |e| ObserverError::new(WHO, e);
+        let sim = c.plant.sim();
+        if self.objects_every == 1 || c.k % self.objects_every == 1 {
+            self.objects(c.runner.time(), sim).map_err(err)?;
         }
-        if slot.lock().map(|s| s.is_some()).unwrap_or(true) {
-            end = RunEnd::Interrupted;
-            break;
+        self.ch.push(c.runner, &self.watched);
+        if let Some(rec) = self.recording.as_mut() {
+            rec.record_cycle(c.runner).map_err(err)?;
         }
-        if k.is_multiple_of(200)
+        self.metrics(c.plant.time(), sim).map_err(err)?;
+        if self.slot.lock().map(|s| s.is_some()).unwrap_or(true) {
+            self.stop.raise();
+        }
+        if c.k.is_multiple_of(200)
             && let Err(e) = Python::attach(|py| py.check_signals())
         {
-            interrupt = Some(e);
-            end = RunEnd::Interrupted;
-            break;
+            self.interrupt = Some(e);
+            self.stop.raise();
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self, _end: &SessionEnd) -> Result<(), ObserverError> {
+        match self.recording.as_mut() {
+            Some(r) => r.finalize().map_err(|e| ObserverError::new(WHO, e)),
+            None => Ok(()),
         }
     }
-    let record = recording.map(Recording::finish).transpose()?;
-    Ok(Ending {
-        end,
-        failure,
-        interrupt,
-        wall_s: wall.elapsed().as_secs_f64(),
-        metrics,
-        metric_history,
-        record,
-    })
 }
 
 /// One State switch of a run (the start has `from_state = None`).
@@ -311,48 +290,63 @@ pub fn run(
     };
     let sim = Sim::new(&task.robot, &scenario, SimConfig::default()).map_err(saen_err)?;
     let mut plant = SimPlant::new(sim, &SensorConfig::default()).map_err(saen_err)?;
-    let recording = match &record {
-        Some(p) => Some(Recording::create(p, &task, &scenario, &plant).map_err(saen_err)?),
-        None => None,
-    };
+    let mut info = RunInfo::from_task(&task);
+    info.base_in_world = plant.sim().base_pose();
+    info.scenario = Some(scenario.name.clone());
+    let config = RecordConfig::default();
+    let objects_every = u64::from(config.transforms_every.max(1));
     let period = task.settings.period;
     let mut runner = Runner::new(task, &mut plant, &RunnerOptions::default()).map_err(saen_err)?;
+    let recording = match &record {
+        Some(p) => Some(Recording::create(p, &info, config, &runner).map_err(saen_err)?),
+        None => None,
+    };
     let watched = Watched::new(&runner);
     let dof = runner.q().len();
     let cycles = (until / period).ceil() as usize + 2;
-    let mut ch = Channels::with_capacity(cycles, dof, watched.names.len());
-    let ending = py
-        .detach(|| {
-            simulate(
-                &mut runner,
-                &mut plant,
-                until,
-                recording,
-                &watched,
-                &slot,
-                &mut ch,
-            )
-        })
+    let options = SessionOptions {
+        until,
+        ..SessionOptions::default()
+    };
+    let mut observer = PyObserver {
+        ch: Channels::with_capacity(cycles, dof, watched.names.len()),
+        watched,
+        recording,
+        objects_every,
+        metrics: Vec::new(),
+        metric_history: Vec::new(),
+        slot: slot.clone(),
+        stop: options.stop.clone(),
+        interrupt: None,
+    };
+    let end = py
+        .detach(|| run_session(&mut runner, &mut plant, &options, &mut [&mut observer]))
         .map_err(saen_err)?;
     if let Some(e) = slot.lock().ok().and_then(|mut s| s.take()) {
         return Err(e);
     }
-    if let Some(e) = ending.interrupt {
+    if let Some(e) = observer.interrupt.take() {
         return Err(e);
     }
-    finish(py, &runner, plant.time(), ending, ch, watched, record)
+    finish(py, &runner, &end, observer, record)
 }
 
 /// Collects the Run: arrays, transitions, summary.
 fn finish(
     py: Python<'_>,
     runner: &Runner,
-    sim_s: f64,
-    ending: Ending,
-    ch: Channels,
-    watched: Watched,
+    ending: &SessionEnd,
+    observer: PyObserver,
     record: Option<PathBuf>,
 ) -> PyResult<Run> {
+    let PyObserver {
+        ch,
+        watched,
+        recording,
+        metrics: last_metrics,
+        metric_history,
+        ..
+    } = observer;
     let task = runner.task();
     let name = |s: saen_task::StateId| task.state(s).name.clone();
     let transitions = runner
@@ -377,8 +371,8 @@ fn finish(
     };
     summary.set_item("end", end)?;
     summary.set_item("terminal", terminal)?;
-    summary.set_item("error", ending.failure)?;
-    summary.set_item("sim_time", sim_s)?;
+    summary.set_item("error", ending.failure.clone())?;
+    summary.set_item("sim_time", ending.plant_time)?;
     summary.set_item("wall_time", ending.wall_s)?;
     summary.set_item("cycles", st.cycles)?;
     let time_in = PyDict::new(py);
@@ -403,7 +397,7 @@ fn finish(
     summary.set_item("saturated_cycles", st.saturated_cycles)?;
     summary.set_item("conflicts", st.conflicts)?;
     let metrics = PyDict::new(py);
-    for (n, v) in &ending.metrics {
+    for (n, v) in &last_metrics {
         metrics.set_item(n, v)?;
     }
     let (n, dof, nw) = (ch.t.len(), runner.q().len(), watched.names.len());
@@ -421,7 +415,11 @@ fn finish(
         transitions,
         summary: summary.unbind(),
         metrics: metrics.unbind(),
-        metric_history: ending.metric_history,
-        record: ending.record.map(|r| r.path).or(record),
+        metric_history,
+        record: recording
+            .as_ref()
+            .and_then(Recording::summary)
+            .map(|r| r.path.clone())
+            .or(record),
     })
 }

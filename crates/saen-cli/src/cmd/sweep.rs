@@ -3,16 +3,16 @@
 //! arguments, output and the JSON file). Also the two hooks `saen run` uses:
 //! replaying a variant and recording outcomes.
 
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use miette::{IntoDiagnostic, Result, miette};
 use saen_sim::Scenario;
-use saen_sim::sweep::{Outcomes, SweepOptions, SweepReport, VariantEnd, VariantRun, sweep};
+use saen_sim::sweep::{
+    Outcomes, SweepError, SweepOptions, VariantRun, check_sweepable, end_text, sweep,
+};
 use saen_task::TaskError;
 use saen_task::file::load_task;
-use serde_json::json;
 
 use crate::args::SweepArgs;
 
@@ -63,187 +63,17 @@ fn load_scenario(args: &SweepArgs) -> Result<Scenario> {
     let path: Option<PathBuf> = args.scenario.clone().or(loaded.task.scenario);
     let Some(path) = path else {
         return Err(miette!(
-            "{}: the task names no scenario (and no --scenario was given): a sweep needs the scenario's [sweep] and [[outcomes]]",
-            args.task.display()
+            "{}",
+            SweepError::NoScenario {
+                task: args.task.clone()
+            }
         ));
     };
     let scenario = Scenario::load(&path).map_err(|e| miette!("{e}"))?;
-    if scenario.outcomes.is_empty() {
-        return Err(miette!(
-            "{}: no [[outcomes]]: a sweep judges each variant by the scenario's outcomes",
-            path.display()
-        ));
-    }
-    if scenario.sweep.is_empty() {
-        eprintln!(
-            "warning: {} has no [sweep] ranges: every variant is the same scenario",
-            path.display()
-        );
+    if let Some(warning) = check_sweepable(&scenario, &path).map_err(|e| miette!("{e}"))? {
+        eprintln!("{warning}");
     }
     Ok(scenario)
-}
-
-fn end_text(e: &VariantEnd) -> String {
-    match e {
-        VariantEnd::TimeLimit => "time limit".into(),
-        VariantEnd::Terminal(s) => format!("terminal state `{s}`"),
-        VariantEnd::Error(e) => format!("error: {e}"),
-        _ => "other".into(),
-    }
-}
-
-fn replay(task: &Path, r: &VariantRun) -> String {
-    format!(
-        "saen run {} --variant {} --seed {}",
-        task.display(),
-        r.index,
-        r.seed
-    )
-}
-
-fn table(report: &SweepReport) -> String {
-    let labels: Vec<String> = report
-        .runs
-        .first()
-        .map(|r| r.outcomes.items.iter().map(|o| o.spec.label()).collect())
-        .unwrap_or_default();
-    let mut out = String::from("variant  result");
-    for l in &labels {
-        let _ = write!(out, "  {l:>w$}", w = l.len().max(10));
-    }
-    out.push('\n');
-    for r in &report.runs {
-        let result = if r.success() { "pass" } else { "FAIL" };
-        let _ = write!(out, "{:>7}  {result:<6}", r.index);
-        for (o, l) in r.outcomes.items.iter().zip(&labels) {
-            let v = format!("{}{}", o.value_text(), if o.passed { " " } else { "!" });
-            let _ = write!(out, "  {v:>w$}", w = l.len().max(10) + 1);
-        }
-        if let VariantEnd::Error(e) = &r.end {
-            let _ = write!(out, "  error: {e}");
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// `label k/n` for each outcome: in how many variants it passed.
-fn per_outcome(report: &SweepReport) -> Vec<String> {
-    let n = report.runs.len();
-    let Some(first) = report.runs.first() else {
-        return Vec::new();
-    };
-    (0..first.outcomes.items.len())
-        .map(|i| {
-            let k = report
-                .runs
-                .iter()
-                .filter(|r| r.outcomes.items.get(i).is_some_and(|o| o.passed))
-                .count();
-            format!("{} {k}/{n}", first.outcomes.items[i].spec.label())
-        })
-        .collect()
-}
-
-fn summary(args: &SweepArgs, report: &SweepReport) -> String {
-    let n = report.runs.len();
-    let (lo, hi) = report.interval();
-    let mut out = table(report);
-    let _ = writeln!(
-        out,
-        "success: {} of {n} ({:.1} %), Wilson 95 % interval {:.1}–{:.1} %",
-        report.successes(),
-        100.0 * report.rate(),
-        100.0 * lo,
-        100.0 * hi
-    );
-    let _ = writeln!(out, "per outcome: {}", per_outcome(report).join(", "));
-    if let Some(w) = report.worst() {
-        let failed: Vec<String> = w
-            .outcomes
-            .items
-            .iter()
-            .filter(|o| !o.passed)
-            .map(|o| {
-                format!(
-                    "{} {} (asks {})",
-                    o.spec.label(),
-                    o.value_text(),
-                    o.spec.threshold_text()
-                )
-            })
-            .collect();
-        let why = match (&w.end, failed.is_empty()) {
-            (VariantEnd::Error(e), _) => format!("error: {e}"),
-            (_, true) => format!("passed, smallest margin {:.3}", w.margin()),
-            (_, false) => failed.join(", "),
-        };
-        let _ = writeln!(out, "worst: variant {} of seed {}: {why}", w.index, w.seed);
-        let _ = writeln!(out, "replay: {}", replay(&args.task, w));
-    }
-    let _ = writeln!(
-        out,
-        "wall: {:.1} s for {n} variants of {} s on {} jobs",
-        report.wall_s, report.options.until, report.options.jobs
-    );
-    out
-}
-
-fn to_json(args: &SweepArgs, report: &SweepReport) -> serde_json::Value {
-    let (lo, hi) = report.interval();
-    let runs: Vec<serde_json::Value> = report
-        .runs
-        .iter()
-        .map(|r| {
-            let samples: serde_json::Map<String, serde_json::Value> = r
-                .samples
-                .iter()
-                .map(|s| (s.name.clone(), json!(s.value)))
-                .collect();
-            let outcomes: Vec<serde_json::Value> = r
-                .outcomes
-                .items
-                .iter()
-                .map(|o| {
-                    json!({
-                        "outcome": o.spec.label(),
-                        "value": o.value,
-                        "passed": o.passed,
-                        "at_least": o.spec.at_least,
-                        "at_most": o.spec.at_most,
-                    })
-                })
-                .collect();
-            json!({
-                "index": r.index,
-                "seed": r.seed,
-                "success": r.success(),
-                "end": end_text(&r.end),
-                "sim_s": r.sim_s,
-                "wall_s": r.wall_s,
-                "samples": samples,
-                "outcomes": outcomes,
-            })
-        })
-        .collect();
-    json!({
-        "task": args.task.display().to_string(),
-        "seed": report.options.seed,
-        "variants": report.options.variants,
-        "jobs": report.options.jobs,
-        "until_s": report.options.until,
-        "wall_s": report.wall_s,
-        "successes": report.successes(),
-        "rate": report.rate(),
-        "wilson95": [lo, hi],
-        "per_outcome": per_outcome(report),
-        "worst": report.worst().map(|w| json!({
-            "index": w.index,
-            "seed": w.seed,
-            "replay": replay(&args.task, w),
-        })),
-        "runs": runs,
-    })
 }
 
 pub fn run(args: &SweepArgs) -> Result<ExitCode> {
@@ -285,9 +115,9 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
         }
     };
     let report = sweep(&make_task, &scenario, options, &on_done);
-    print!("{}", summary(args, &report));
+    print!("{}", report.text(&args.task));
     if let Some(path) = &args.out {
-        let text = serde_json::to_string_pretty(&to_json(args, &report)).into_diagnostic()?;
+        let text = serde_json::to_string_pretty(&report.to_json(&args.task)).into_diagnostic()?;
         std::fs::write(path, text + "\n")
             .map_err(|e| miette!("cannot write {}: {e}", path.display()))?;
         println!("results: {}", path.display());

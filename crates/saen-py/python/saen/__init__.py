@@ -4,7 +4,8 @@ Python bindings of saen (the Rust workspace): robot models with forward
 kinematics and point Jacobians, the weighted Moore-Penrose solve (eq. 12)
 with the integrated error E (eq. 11), tasks as State Action Event Networks
 (loaded from TOML task files or built with ``TaskBuilder``), events written in
-Python, runs in the embedded simulator, and run records as numpy arrays.
+Python, runs in the embedded simulator, run records as numpy arrays, and
+the variants of ``saen sweep`` on Ray (``python -m saen.sweep``).
 
 SI units throughout (m, rad, s, N); every pose, velocity and Jacobian is in
 the robot's base frame (ROS REP 103). See docs/python.md.
@@ -33,17 +34,22 @@ from saen._saen import (
     Run,
     SaenError,
     Signal,
+    SweepReport,
     Task,
     TaskBuilder,
     TaskFileError,
     TimeUp,
     Transition,
+    VariantRun,
     WatchIntegratedError,
     __version__,
     check,
     load,
     run,
     solve_request,
+    sweep_check,
+    sweep_report,
+    sweep_variant,
 )
 
 __all__ = [
@@ -62,11 +68,13 @@ __all__ = [
     "Run",
     "SaenError",
     "Signal",
+    "SweepReport",
     "Task",
     "TaskBuilder",
     "TaskFileError",
     "TimeUp",
     "Transition",
+    "VariantRun",
     "WatchIntegratedError",
     "__version__",
     "check",
@@ -74,6 +82,9 @@ __all__ = [
     "run",
     "solve",
     "solve_request",
+    "sweep_check",
+    "sweep_report",
+    "sweep_variant",
 ]
 
 

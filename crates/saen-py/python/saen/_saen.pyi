@@ -224,3 +224,45 @@ class Record:
     transitions: list[Transition]
     metrics: list[tuple[float, str, float]]
     def __init__(self, path: _Path) -> None: ...
+
+class VariantRun:
+    """One variant of a sweep, judged (picklable: Ray returns it from a worker)."""
+    index: int
+    seed: int
+    success: bool
+    end: str
+    wall_s: float
+    sim_s: float
+    def json(self) -> str:
+        """One entry of ``saen sweep --out``'s ``runs``, as JSON text."""
+
+class SweepReport:
+    successes: int
+    rate: float
+    wilson95: tuple[float, float]
+    def text(self) -> str:
+        """What ``saen sweep`` prints."""
+    def json(self) -> str:
+        """What ``saen sweep --out`` writes (without the final newline)."""
+
+def sweep_check(task: _Path, scenario: _Path | None = None) -> str | None:
+    """Raises unless the task's scenario can be swept; ``saen sweep``'s warning or None."""
+
+def sweep_variant(
+    task: _Path,
+    index: int,
+    seed: int = 0,
+    until: float = 40.0,
+    scenario: _Path | None = None,
+) -> VariantRun:
+    """Variant ``index`` of seed ``seed``, run and judged as ``saen sweep`` does (GIL released)."""
+
+def sweep_report(
+    task: _Path,
+    runs: Sequence[VariantRun],
+    seed: int,
+    until: float,
+    jobs: int,
+    wall_s: float,
+) -> SweepReport:
+    """The report of variants 0..len(runs) (each once, any order)."""

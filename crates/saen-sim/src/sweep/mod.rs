@@ -5,12 +5,16 @@
 //! Determinism: variant `k` of seed `S` is drawn from `(S, k)` alone
 //! ([`Scenario::variant`]), each variant is a separate single-threaded
 //! simulation, and results are stored by index, so the report is the same
-//! whatever the number of worker threads.
+//! whatever the number of worker threads. The same holds when the variants
+//! run elsewhere (`python -m saen.sweep` on Ray calls [`run_indexed`] once
+//! per variant and builds the [`SweepReport`] from the results).
 
 mod judge;
+mod report;
 mod run;
 
 pub use judge::{OutcomeJudge, OutcomeResult, Outcomes};
+pub use report::{SweepError, check_sweepable, end_text, replay};
 pub use run::{VariantEnd, VariantRun, run_indexed, run_variant};
 
 use std::sync::Mutex;
