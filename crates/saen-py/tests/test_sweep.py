@@ -1,6 +1,7 @@
 """Sweeps from Python (issue 12): variants run one by one, or as Ray tasks
 on a local cluster, give exactly the report of `saen sweep` for the same
-seed. Short runs (1 s of the chopsticks task, 3–4 variants) keep CI quick."""
+seed. Short runs (4 s of the chopsticks task, by when both chopsticks are
+in the hand, and 4 variants) keep CI quick."""
 
 from __future__ import annotations
 
@@ -17,7 +18,7 @@ import saen
 from conftest import ROOT
 
 TASK = "tasks/chopsticks.toml"  # as the user names it: the report's replay line shows it
-UNTIL = 1.0
+UNTIL = 4.0
 SEED = 7
 ray = pytest.importorskip("ray")
 
@@ -68,6 +69,9 @@ def test_issue_12_ray_sweep_equals_saen_sweep(cli, local_ray, monkeypatch):
     # Each variant drew something from the scenario's [sweep] ranges, and the draws differ.
     samples = [r["samples"] for r in report["runs"]]
     assert all(samples) and len({json.dumps(s) for s in samples}) == 4
+    # … and the compared outcomes are numbers that differ between variants.
+    offsets = [r["outcomes"][1]["value"] for r in report["runs"]]
+    assert all(isinstance(v, float) for v in offsets) and len(set(offsets)) == 4
 
 
 def test_issue_12_python_m_saen_sweep_writes_the_cli_json(cli, saen_bin, tmp_path):

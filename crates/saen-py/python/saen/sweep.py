@@ -97,6 +97,11 @@ def _init_ray(args: argparse.Namespace):
     return ray
 
 
+def _variant(task: str, index: int, seed: int, until: float, scenario: str | None) -> VariantRun:
+    """One Ray task: variant ``index`` (Ray wraps Python functions, not builtins)."""
+    return sweep_variant(task, index, seed, until, scenario)
+
+
 def run_sweep(
     ray,
     task: str,
@@ -109,7 +114,7 @@ def run_sweep(
     """Runs variants ``0..variants`` on the connected Ray cluster, one Ray
     task each; returns the results (in completion order) and the wall time (s).
     ``on_done(run)`` is called on the driver as each one arrives."""
-    remote = ray.remote(num_cpus=1)(sweep_variant)
+    remote = ray.remote(num_cpus=1)(_variant)
     start = time.perf_counter()
     pending = [remote.remote(task, k, seed, until, scenario) for k in range(variants)]
     runs: list[VariantRun] = []
