@@ -10,7 +10,7 @@ use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use saen_record::{BodyPose, ObjectJoint, RecordConfig, RecordError, RunInfo};
+use saen_record::{RecordConfig, RecordError, RunInfo};
 use saen_session::{
     CycleView, Observer, ObserverError, Recording, SessionEnd, SessionOptions, StopFlag, Watched,
     run_session,
@@ -87,20 +87,12 @@ impl PyObserver {
         let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) else {
             return Ok(());
         };
-        let poses = sim.object_poses();
-        let bodies: Vec<BodyPose<'_>> = poses
-            .iter()
-            .map(|(name, iso)| BodyPose::from_isometry(name, iso))
-            .collect();
         let joints = sim.object_joints();
-        let joints: Vec<ObjectJoint<'_>> = joints
-            .iter()
-            .map(|j| ObjectJoint {
-                name: &j.name,
-                angle: j.angle,
-            })
-            .collect();
-        rec.objects(t, &bodies, &joints)
+        rec.objects_at(
+            t,
+            &sim.object_poses(),
+            joints.iter().map(|j| (j.name.as_str(), j.angle)),
+        )
     }
 
     /// Keeps each metric's last value; a change goes to the history and the record.

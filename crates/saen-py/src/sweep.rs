@@ -86,11 +86,7 @@ pub fn sweep_variant(
 ) -> PyResult<PyVariantRun> {
     positive(until)?;
     let (scenario, _) = sweep_scenario(py, &task, scenario)?;
-    let make_task = || {
-        load_task(&task)
-            .map(|l| l.task)
-            .map_err(|e| e.to_string())
-    };
+    let make_task = || load_task(&task).map(|l| l.task).map_err(|e| e.to_string());
     let run = py.detach(|| run_indexed(&make_task, &scenario, seed, index, until));
     Ok(PyVariantRun { run })
 }
@@ -155,7 +151,11 @@ fn statistic_from(name: &str, p: &[f64]) -> PyResult<Statistic> {
 }
 
 fn state_of(r: &VariantRun) -> PyResult<RunState> {
-    let samples = r.samples.iter().map(|s| (s.name.clone(), s.value)).collect();
+    let samples = r
+        .samples
+        .iter()
+        .map(|s| (s.name.clone(), s.value))
+        .collect();
     let mut outcomes = Vec::with_capacity(r.outcomes.items.len());
     for o in &r.outcomes.items {
         let (stat, params) = statistic_state(&o.spec.of)?;
@@ -209,7 +209,11 @@ fn run_from(s: RunState) -> PyResult<VariantRun> {
         "time limit" => VariantEnd::TimeLimit,
         "terminal" => VariantEnd::Terminal(text),
         "error" => VariantEnd::Error(text),
-        other => return Err(PyValueError::new_err(format!("not a variant end: `{other}`"))),
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "not a variant end: `{other}`"
+            )));
+        }
     };
     Ok(VariantRun {
         index,
@@ -275,7 +279,10 @@ impl PyVariantRun {
         self.run.to_json().to_string()
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let from = py.get_type::<Self>().getattr("_from_state")?;
         let state = state_of(&self.run)?.into_pyobject(py)?;
         Ok((from, PyTuple::new(py, [state])?))

@@ -412,6 +412,25 @@ impl RunRecorder {
         Ok(())
     }
 
+    /// [`objects`](Self::objects) from what a simulator reports: each body's world pose and
+    /// each joint as `(name, angle)`.
+    pub fn objects_at<'n>(
+        &mut self,
+        t: f64,
+        poses: &[(&'n str, nalgebra::IsometryMatrix3<f64>)],
+        joints: impl IntoIterator<Item = (&'n str, f64)>,
+    ) -> Result<(), RecordError> {
+        let bodies: Vec<BodyPose<'_>> = poses
+            .iter()
+            .map(|(name, iso)| BodyPose::from_isometry(name, iso))
+            .collect();
+        let joints: Vec<ObjectJoint<'_>> = joints
+            .into_iter()
+            .map(|(name, angle)| ObjectJoint { name, angle })
+            .collect();
+        self.objects(t, &bodies, &joints)
+    }
+
     /// Records the scenario's bodies (world frame) and joints on `/saen/objects`, and keeps
     /// the poses of bodies named in [`RunInfo::objects`] for `/tf` and `/scene`. A body with a
     /// non-finite pose keeps its last pose there (and is written with `null`s here).

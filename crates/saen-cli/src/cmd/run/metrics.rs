@@ -2,7 +2,7 @@
 //! scenario bodies, in the record and the summary, and the scans the runner read on
 //! `/saen/skin` — a session [`Observer`] of [`SimPlant`] (wrapped in a [`SeenScan`]).
 
-use saen_record::{BodyPose, ContactSample, ObjectJoint, OperatorEvent, RecordConfig};
+use saen_record::{ContactSample, OperatorEvent, RecordConfig};
 use saen_session::{CycleView, Observer, ObserverError, Plant, Recording, SessionEnd};
 use saen_sim::sweep::{OutcomeJudge, Outcomes};
 use saen_sim::{Sim, SimPlant};
@@ -128,20 +128,12 @@ impl SimObserver {
         let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) else {
             return Ok(());
         };
-        let poses = sim.object_poses();
-        let bodies: Vec<BodyPose<'_>> = poses
-            .iter()
-            .map(|(name, iso)| BodyPose::from_isometry(name, iso))
-            .collect();
         let joints = sim.object_joints();
-        let joints: Vec<ObjectJoint<'_>> = joints
-            .iter()
-            .map(|j| ObjectJoint {
-                name: &j.name,
-                angle: j.angle,
-            })
-            .collect();
-        rec.objects(t, &bodies, &joints)
+        rec.objects_at(
+            t,
+            &sim.object_poses(),
+            joints.iter().map(|j| (j.name.as_str(), j.angle)),
+        )
     }
 }
 
