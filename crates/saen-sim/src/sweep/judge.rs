@@ -73,6 +73,11 @@ impl Outcomes {
 impl OutcomeResult {
     /// The value as text: a count without decimals, else 4 decimals.
     pub fn value_text(&self) -> String {
+        if self.value.is_nan() {
+            // The metric never had a value (its bodies never present, or
+            // the operator never let go): say so rather than print NaN.
+            return "no value".to_string();
+        }
         match self.spec.of {
             Statistic::Cycles { .. } => format!("{:.0}", self.value),
             _ => format!("{:.4}", self.value),
