@@ -460,9 +460,239 @@ link"; this model is that tree.  Joint and link names carry `left_` /
                            "Hand description of dual-arm.urdf: two hands, prefixed left. / right."))
 
 
+# --- The LEAP hand -----------------------------------------------------------
+# 16 Dynamixel XC330 servos, IDs 0-15 (docs/hardware.md). The joint positions and
+# axes are those of the LEAP hand's published URDF (leap_hand/robot.urdf, numbers in
+# ../shared notes: joint origins and rpy, all axes 0 0 -1, limits, masses), computed
+# here at q = 0 and re-expressed in link frames of saen's convention: every finger
+# link has x along the finger, flexion about +y (positive closes toward -z, the
+# palmar side), so at q = 0 every finger frame is parallel to the palm frame. The
+# motion is the same as LEAP's (same joint positions, axes, zeros and signs); only
+# the link frames differ, so the rpy chains disappear. The palm frame is LEAP's
+# `palm_lower` frame, which already is REP 103 for a hand: x toward the fingers, z
+# dorsal, y toward the thumb.
+LEAP_FINGER = (  # (joint, parent -> child origin xyz, rpy) in LEAP's frames
+    ("mcp", (-0.00710, 0.02306, -0.01872), (math.pi / 2, math.pi / 2, 0)),
+    ("abd", (-0.01220, 0.03810, 0.01450), (-math.pi / 2, 0, math.pi / 2)),
+    ("pip", (0.01500, 0.01430, -0.01300), (math.pi / 2, -math.pi / 2, 0)),
+    ("dip", (0, -0.03610, 0.00020), (0, 0, 0)),
+)
+LEAP_FINGER_BASE_Y = {"index": 0.02306, "middle": -0.02239, "ring": -0.06784}
+LEAP_THUMB = (
+    ("opp", (-0.06940, -0.00124, -0.02162), (0, math.pi / 2, 0)),
+    ("rot", (0, 0.01430, -0.01300), (math.pi / 2, -math.pi / 2, 0)),
+    ("mcp", (0, 0.01450, -0.01700), (-math.pi / 2, 0, 0)),
+    ("ip", (0, 0.04660, 0.00020), (0, 0, math.pi)),
+)
+# LEAP joint name (= servo ID) per saen DOF; limits (rad) from the URDF.
+LEAP_IDS = {
+    "index": {"mcp": 1, "abd": 0, "pip": 2, "dip": 3},
+    "middle": {"mcp": 5, "abd": 4, "pip": 6, "dip": 7},
+    "ring": {"mcp": 9, "abd": 8, "pip": 10, "dip": 11},
+    "thumb": {"opp": 12, "rot": 13, "mcp": 14, "ip": 15},
+}
+LEAP_LIMITS = {
+    "mcp": (-0.314, 2.23), "abd": (-1.047, 1.047), "pip": (-0.506, 1.885), "dip": (-0.366, 2.042),
+    "thumb_opp": (-0.349, 2.094), "thumb_rot": (-0.47, 2.443), "thumb_mcp": (-1.20, 1.90),
+    "thumb_ip": (-1.34, 1.88),
+}
+LEAP_SERVO = dict(effort=0.95, velocity=8.48)
+# Link names, masses (kg, the URDF's) and saen segment names per joint's child link.
+# LEAP: mcp_joint, pip, dip, fingertip; thumb: pip_4 (a pip), thumb_pip, thumb_dip,
+# thumb_fingertip.
+LEAP_FINGER_LINKS = (("proximal", 0.044), ("knuckle", 0.032), ("middle", 0.037), ("distal", 0.016))
+LEAP_THUMB_LINKS = (("base", 0.032), ("knuckle", 0.003), ("proximal", 0.038), ("distal", 0.049))
+# Fingertip lengths (DIP / IP axis to the tip) are not in the URDF's joints (the tip
+# is mesh): estimates of the printed fingertips, measure yours.
+LEAP_TIP = {"finger": 0.048, "thumb": 0.058}
+# Primitive shapes sized to the links: XC330 servos are 20 x 34 x 26 mm, so a
+# servo-carrying segment is a capsule of radius 12 mm (11 mm for the printed tips).
+LEAP_RADIUS = {"segment": 0.012, "tip": 0.011}
+# The palm (palm frame): the servo layer's thickness, from the wrist to the finger
+# knuckles and across all three fingers, as two boxes: the knuckle part over the whole
+# width and the heel ulnar of the thumb, which lies beside the heel (its servos at
+# x = -0.094 ... -0.070 m, y > 0.007 m). The hand description's palm is their bounding box.
+LEAP_PALM = {"lo": (-0.105, -0.082, -0.036), "hi": (0.005, 0.036, 0.004), "mass": 0.237,
+             "heel_x": -0.066, "heel_y": 0.004}
+
+
+def mat_mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def mat_vec(a, v):
+    return [sum(a[i][k] * v[k] for k in range(3)) for i in range(3)]
+
+
+def mat_t(a):
+    return [[a[j][i] for j in range(3)] for i in range(3)]
+
+
+def rpy_mat(r, p, y):
+    cr, sr, cp, sp, cy, sy = (math.cos(r), math.sin(r), math.cos(p), math.sin(p),
+                              math.cos(y), math.sin(y))
+    rx = [[1, 0, 0], [0, cr, -sr], [0, sr, cr]]
+    ry = [[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]]
+    rz = [[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]]
+    return mat_mul(rz, mat_mul(ry, rx))
+
+
+def mat_rpy(m):
+    """URDF roll-pitch-yaw (R = Rz Ry Rx) of a rotation matrix."""
+    pitch = math.asin(max(-1.0, min(1.0, -m[2][0])))
+    roll = math.atan2(m[2][1], m[2][2])
+    yaw = math.atan2(m[1][0], m[0][0])
+    return (roll, pitch, yaw)
+
+
+def clean(v, eps=1e-9):
+    return tuple(0.0 if abs(x) < eps else round(x, 6) for x in v)
+
+
+def leap_chain(base, chain):
+    """World (palm-frame) position and axis of each joint of a LEAP chain at q = 0."""
+    rot = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    pos = [0.0, 0.0, 0.0]
+    out = []
+    for k, (name, xyz, rpy) in enumerate(chain):
+        if k == 0:
+            xyz = base
+        d = mat_vec(rot, xyz)
+        pos = [pos[i] + d[i] for i in range(3)]
+        rot = mat_mul(rot, rpy_mat(*rpy))
+        out.append((name, pos, mat_vec(rot, (0, 0, -1))))
+    return out
+
+
+def leap_hand():
+    doc = """
+leap-hand: the LEAP hand (right), 16 DOF, one Dynamixel XC330 per joint (IDs 0-15).
+Index, middle and ring fingers of 4 joints each (MCP flexion, MCP sideways, PIP,
+DIP) and a 4-joint thumb (opp swings it under the palm, rot turns it about its own
+length, mcp and ip flex it). Joint positions, axes, limits (effort 0.95 N m,
+8.48 rad/s) and masses are the LEAP URDF's; link frames are saen's (x along the
+finger, flexion about +y, palmar side -z), so the joint zeros and signs are LEAP's:
+0 = flat, positive closes. The root link `palm` is LEAP's palm_lower frame: x toward
+the fingers, z dorsal, thumb at +y; its origin is near the index knuckle, the wrist
+is at x = -0.105 m. Collision shapes are primitives sized to the links (capsules of
+the servo segments, boxes of the servo blocks, the palm box), not LEAP's meshes.
+"""
+    u = Urdf("leap-hand", doc)
+    lo, hi = LEAP_PALM["lo"], LEAP_PALM["hi"]
+    size = tuple(hi[i] - lo[i] for i in range(3))
+    center = tuple((hi[i] + lo[i]) / 2 for i in range(3))
+    boxes = []
+    for b_lo, b_hi in (((LEAP_PALM["heel_x"], lo[1], lo[2]), hi),
+                       (lo, (LEAP_PALM["heel_x"], LEAP_PALM["heel_y"], hi[2]))):
+        b_size = tuple(b_hi[i] - b_lo[i] for i in range(3))
+        b_center = tuple((b_hi[i] + b_lo[i]) / 2 for i in range(3))
+        boxes.append(("box", b_center, (0, 0, 0), [("size", v3(b_size))]))
+    u.link("palm", LEAP_PALM["mass"], center, box_inertia(LEAP_PALM["mass"], size), boxes,
+           comment="palm (LEAP palm_lower); x toward the fingers, z dorsal, thumb at +y")
+    fingers = []
+    # Thumb first (as the saen hands), then index, middle, ring.
+    thumb = leap_chain(LEAP_THUMB[0][1], LEAP_THUMB)
+    tip = LEAP_TIP["thumb"]
+    # Thumb link frames: x along the thumb (+y of the palm at q = 0), flexion about +y
+    # of the link (-z of the palm), palmar side -z of the link (+x of the palm).
+    r_thumb = mat_t([[0, 1, 0], [0, 0, -1], [-1, 0, 0]])
+    fingers.append(("thumb", leap_links(u, "thumb", thumb, r_thumb, LEAP_THUMB_LINKS, tip)))
+    for name in ("index", "middle", "ring"):
+        base = (LEAP_FINGER[0][1][0], LEAP_FINGER_BASE_Y[name], LEAP_FINGER[0][1][2])
+        chain = leap_chain(base, LEAP_FINGER)
+        ident = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+        fingers.append((name, leap_links(u, name, chain, ident, LEAP_FINGER_LINKS,
+                                         LEAP_TIP["finger"])))
+    u.write(os.path.join(OUT, "leap-hand.urdf"))
+    with open(os.path.join(OUT, "leap-hand.hand.toml"), "w") as fh:
+        fh.write(leap_hand_toml(fingers))
+
+
+def leap_links(u, finger, chain, rot, links, tip):
+    """Links and joints of one LEAP finger; returns its hand-description segments."""
+    rt = mat_t(rot)
+    parent, parent_pos, parent_rot = "palm", (0.0, 0.0, 0.0), [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    segs = []
+    for k, (joint, pos, axis) in enumerate(chain):
+        seg, mass = links[k]
+        link = "%s_%s" % (finger, seg)
+        # What the link reaches: the next joint, or the tip along x.
+        if k + 1 < len(chain):
+            reach = clean(mat_vec(rt, [chain[k + 1][1][i] - pos[i] for i in range(3)]))
+        else:
+            reach = (tip, 0.0, 0.0)
+        # A link reaching at least a servo's length along x is a capsule on the finger's
+        # line (offsets of the next axis below a millimetre or inside the servo block);
+        # a shorter one is the block between two offset axes.
+        straight = abs(reach[1]) < 0.001 and abs(reach[2]) < 0.001
+        if straight or reach[0] >= 2 * LEAP_RADIUS["segment"]:
+            r = LEAP_RADIUS["tip"] if k + 1 == len(chain) else LEAP_RADIUS["segment"]
+            length = reach[0]
+            shape = capsule_along_x(length, r)
+            inertia = cylinder_inertia(mass, r, length)
+            com = (length / 2, 0, 0)
+            segs.append((seg, link, length, r))
+        else:
+            # A servo block between two offset axes: a box around the joint-to-joint line.
+            com = tuple(x / 2 for x in reach)
+            bsize = tuple(max(abs(x) + 0.012, 0.024) for x in reach)
+            shape = ("box", com, (0, 0, 0), [("size", v3(bsize))])
+            inertia = box_inertia(mass, bsize)
+        u.link(link, mass, com, inertia, [shape])
+        pr = mat_t(parent_rot)
+        origin = clean(mat_vec(pr, [pos[i] - parent_pos[i] for i in range(3)]))
+        jrpy = clean(mat_rpy(mat_mul(pr, rot)))
+        dof = "%s_%s" % (finger, joint)
+        lim = LEAP_LIMITS.get(dof) or LEAP_LIMITS[joint]
+        u.joint(dof, "revolute", parent, link, xyz=origin, rpy=jrpy,
+                axis=clean(mat_vec(rt, axis)),
+                limit=(lim[0], lim[1], LEAP_SERVO["effort"], LEAP_SERVO["velocity"]),
+                damping=0.01)
+        parent, parent_pos, parent_rot = link, pos, rot
+    return segs
+
+
+def leap_hand_toml(fingers):
+    lo, hi = LEAP_PALM["lo"], LEAP_PALM["hi"]
+    size = tuple(hi[i] - lo[i] for i in range(3))
+    center = tuple((hi[i] + lo[i]) / 2 for i in range(3))
+    out = [
+        "# Hand description of leap-hand.urdf: named surface locations, no touch sensor",
+        "# (the LEAP hand has no skin; force events read \"no data\" on it).",
+        "# Segments are the servo-carrying links along each finger's line: the",
+        "# sideways servo block (`<finger>_knuckle`) and the thumb's base blocks are",
+        "# collision boxes only. See docs/hardware.md.",
+        "# Generated by tools/gen_models.py; edit that script, not this file.",
+        "",
+        'urdf = "leap-hand.urdf"',
+        "",
+        "[[hands]]",
+        'prefix = ""',
+        'side = "right"',
+        'wrist = { link = "palm", point = [%s, %s, %s], normal = [-1.0, 0.0, 0.0] }'
+        % (f(lo[0]), f(center[1]), f(center[2])),
+        'palm = { link = "palm", center = [%s, %s, %s], size = [%s, %s, %s], '
+        'front = [0.0, 0.0, -1.0], radial = [0.0, 1.0, 0.0] }'
+        % (f(center[0]), f(center[1]), f(center[2]), f(size[0]), f(size[1]), f(size[2])),
+    ]
+    for name, segs in fingers:
+        out.append("")
+        out.append("[[hands.fingers]]")
+        out.append('name = "%s"' % name)
+        out.append("front = [0.0, 0.0, -1.0]")
+        out.append("radial = [0.0, 1.0, 0.0]")
+        out.append("segments = [")
+        for seg, link, length, r in segs:
+            out.append('  { name = "%s", link = "%s", length = %s, radius = %s },'
+                       % (seg, link, f(length), f(r)))
+        out.append("]")
+    return "\n".join(out) + "\n"
+
+
 if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
     right_hand()
     left_hand_arm()
     dual_arm()
-    print("wrote models/ (right-hand, left-hand-arm, dual-arm)")
+    leap_hand()
+    print("wrote models/ (right-hand, left-hand-arm, dual-arm, leap-hand)")

@@ -207,13 +207,25 @@ pub struct EmulateArgs {
     /// Seed of the CRC corruption's random numbers.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Emulate a touch skin pressed at LOCATION=NEWTONS (repeatable): taxel frames over UDP.
+    #[arg(long, value_name = "LOCATION=N", conflicts_with = "skin_frame")]
+    pub skin_press: Vec<String>,
+    /// Emulate a touch skin sending this frame file (JSON, `saen touch --write-frame`).
+    #[arg(long, value_name = "FILE")]
+    pub skin_frame: Option<PathBuf>,
+    /// Where the skin frames go (default: the hardware file's `[skin] udp`).
+    #[arg(long, value_name = "IP:PORT")]
+    pub skin_to: Option<String>,
+    /// The skin stops sending this long after the run start (s).
+    #[arg(long, value_name = "S")]
+    pub skin_stop_after: Option<f64>,
 }
 
 /// `saen model`.
 #[derive(Debug, Args)]
 pub struct ModelArgs {
-    /// A shipped robot name (right-hand, left-hand-arm, dual-arm) or a path
-    /// to a .urdf or .hand.toml.
+    /// A shipped robot name (right-hand, left-hand-arm, dual-arm, leap-hand) or a
+    /// path to a .urdf or .hand.toml.
     pub robot: String,
     /// Print JSON instead of text.
     #[arg(long)]

@@ -3,6 +3,7 @@
 //! at once as `file:line:col`, unknown keys with a "did you mean" (reference:
 //! docs/hardware.md).
 
+use std::net::SocketAddr;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -44,6 +45,15 @@ pub struct ExitConfig {
     pub hold: Duration,
     /// Switch torque off after the hold (else the servos keep holding).
     pub torque_off: bool,
+}
+
+/// A touch skin sending taxel frames to a UDP port (docs/hardware.md, "Touch from a skin").
+#[derive(Debug, Clone, PartialEq)]
+pub struct SkinConfig {
+    /// Where saen listens (e.g. `0.0.0.0:7400`).
+    pub udp: SocketAddr,
+    /// The skin's scan period (s); a frame older than two periods reads as no data.
+    pub scan_period_s: f64,
 }
 
 /// One servo and the DOF it drives. The servo angle is
@@ -106,6 +116,8 @@ pub struct HardwareConfig {
     pub exit: ExitConfig,
     /// One servo per DOF, in DOF order.
     pub servos: Vec<ServoConfig>,
+    /// The touch skin, if the hand has one.
+    pub skin: Option<SkinConfig>,
 }
 
 /// Servo settings that `[defaults]` provides and each `[[servo]]` may override.
@@ -267,6 +279,46 @@ fn read_exit(root: &TableReader<'_>) -> ExitConfig {
     e
 }
 
+fn read_skin(root: &TableReader<'_>, robot: Option<&Robot>) -> Option<SkinConfig> {
+    let t = root.get("skin").and_then(|v| v.table())?;
+    let udp = t.require("udp").and_then(|v| {
+        let text = v.str()?;
+        match text.parse::<SocketAddr>() {
+            Ok(a) => Some(a),
+            Err(_) => {
+                v.error_with_help(
+                    format!("`{}` = \"{text}\" is not an address", v.path()),
+                    "give IP:PORT, e.g. \"0.0.0.0:7400\"",
+                );
+                None
+            }
+        }
+    });
+    let mut period = Duration::from_millis(20);
+    seconds(&t, "scan_period_s", 1.0, &mut period);
+    if period < Duration::from_micros(100) {
+        t.diags().error(
+            "`skin.scan_period_s` must be at least 0.0001 s".to_string(),
+            Some(t.span()),
+        );
+    }
+    if let Some(r) = robot
+        && r.hand.taxels.is_empty()
+    {
+        t.diags().error(
+            format!(
+                "`[skin]`: robot `{}` has no taxel layout (its hand description lists no taxels)",
+                r.name()
+            ),
+            Some(t.span()),
+        );
+    }
+    Some(SkinConfig {
+        udp: udp?,
+        scan_period_s: period.as_secs_f64(),
+    })
+}
+
 /// Reads every `[[servo]]`, checks DOF names and IDs, and reports DOFs with no servo.
 fn read_servos(
     root: &TableReader<'_>,
@@ -357,12 +409,14 @@ fn read_root(root: &TableReader<'_>) -> Option<HardwareConfigParts> {
         read_servo_fields(&t, &mut defaults);
     }
     let servos = read_servos(root, robot.as_ref(), &defaults);
+    let skin = read_skin(root, robot.as_ref());
     Some(HardwareConfigParts {
         robot: robot?,
         bus: read_bus(root),
         watchdog: read_watchdog(root),
         exit: read_exit(root),
         servos,
+        skin,
     })
 }
 
@@ -372,6 +426,7 @@ struct HardwareConfigParts {
     watchdog: WatchdogConfig,
     exit: ExitConfig,
     servos: Vec<ServoConfig>,
+    skin: Option<SkinConfig>,
 }
 
 impl HardwareConfig {
@@ -400,6 +455,7 @@ impl HardwareConfig {
                 watchdog: p.watchdog,
                 exit: p.exit,
                 servos: p.servos,
+                skin: p.skin,
             }),
             _ => Err(HardwareError::File {
                 diagnostics: Box::new(diags.finish(source)),

@@ -81,6 +81,13 @@ pub enum HardwareError {
         /// Upper limit.
         upper: f64,
     },
+    /// The touch skin's socket could not be opened.
+    #[error("the touch skin ([skin] in the hardware file): {source}")]
+    Skin {
+        /// The touch error.
+        #[source]
+        source: saen_touch::TouchError,
+    },
     /// The bus failed while preparing.
     #[error("the servo bus failed while {during}: {source}")]
     Bus {

@@ -37,6 +37,7 @@ pub mod config;
 pub mod emulator;
 mod error;
 mod plant;
+mod stuffing;
 pub mod table;
 pub mod watchdog;
 

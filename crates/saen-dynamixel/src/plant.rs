@@ -13,10 +13,11 @@ use std::time::{Duration, Instant};
 use dynamixel2::{Bus, ReadError};
 use saen_model::Limits;
 use saen_task::plant::{Actuation, Plant, PlantError};
-use saen_touch::Scan;
+use saen_touch::{Scan, SkinStats, TouchSource, UdpSkin};
 
 use crate::HardwareError;
 use crate::config::HardwareConfig;
+use crate::stuffing;
 use crate::table;
 use crate::watchdog::{Reply, Trip, Verdict, Watchdog};
 
@@ -55,6 +56,7 @@ pub struct DynamixelPlant {
     replies: Vec<Reply>,
     goal: Vec<i32>,
     watchdog: Watchdog,
+    skin: Option<UdpSkin>,
     trip: Option<Trip>,
     time: f64,
     deadline: Instant,
@@ -102,6 +104,13 @@ impl DynamixelPlant {
                 port: port.clone(),
                 source,
             })?;
+        let skin = match &config.skin {
+            Some(c) => Some(
+                UdpSkin::bind(c.udp, config.robot.hand.taxels.len(), c.scan_period_s)
+                    .map_err(|source| HardwareError::Skin { source })?,
+            ),
+            None => None,
+        };
         let n = config.servos.len();
         let model = &config.robot.model;
         let now = Instant::now();
@@ -116,6 +125,7 @@ impl DynamixelPlant {
             replies: vec![Reply::Missing; n],
             goal: vec![0; n],
             watchdog: Watchdog::new(&config.watchdog, n),
+            skin,
             trip: None,
             time: 0.0,
             deadline: now,
@@ -283,11 +293,16 @@ impl DynamixelPlant {
                         corrupted += 1;
                         continue;
                     };
-                    let p = status.parameters();
-                    if p.len() != usize::from(table::PRESENT_LEN) {
-                        corrupted += 1;
-                        continue;
-                    }
+                    let mut fixed = [0u8; table::PRESENT_LEN as usize];
+                    let p = match status.parameters() {
+                        p if p.len() == fixed.len() => p,
+                        // dynamixel2 0.9's de-stuffing misses `FF FF FF FD FD` (stuffing.rs).
+                        p if stuffing::repair(p, &mut fixed) => &fixed[..],
+                        _ => {
+                            corrupted += 1;
+                            continue;
+                        }
+                    };
                     let s = &self.config.servos[k];
                     let cur = i16::from_le_bytes([p[0], p[1]]);
                     let vel = i32::from_le_bytes([p[2], p[3], p[4], p[5]]);
@@ -348,6 +363,11 @@ impl DynamixelPlant {
     /// Sync writes of goal positions so far (the start pose counts as one).
     pub fn goal_writes(&self) -> u64 {
         self.goal_writes
+    }
+
+    /// What the touch skin delivered so far (`None` without a `[skin]`).
+    pub fn skin_stats(&self) -> Option<SkinStats> {
+        self.skin.as_ref().map(UdpSkin::stats)
     }
 
     /// The hardware configuration.
@@ -471,7 +491,8 @@ impl Plant for DynamixelPlant {
     }
 
     fn touch(&mut self) -> Option<Scan<'_>> {
-        None
+        let now = self.time;
+        self.skin.as_mut()?.latest(now)
     }
 
     fn command(&mut self, command: &[f64]) -> Result<(), PlantError> {

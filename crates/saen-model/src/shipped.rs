@@ -34,6 +34,12 @@ pub const SHIPPED: &[ShippedRobot] = &[
         urdf: include_str!("../../../models/dual-arm.urdf"),
         hand: include_str!("../../../models/dual-arm.hand.toml"),
     },
+    ShippedRobot {
+        name: "leap-hand",
+        summary: "the LEAP hand (right), 16 DOF on 16 Dynamixel XC330 servos, no touch sensor",
+        urdf: include_str!("../../../models/leap-hand.urdf"),
+        hand: include_str!("../../../models/leap-hand.hand.toml"),
+    },
 ];
 
 /// A shipped robot by name.

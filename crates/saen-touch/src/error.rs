@@ -46,6 +46,15 @@ pub enum TouchError {
         /// What is wrong.
         reason: &'static str,
     },
+    /// A skin's socket could not be opened.
+    #[error("skin socket {address}: {source}")]
+    Socket {
+        /// The address.
+        address: String,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
     /// A touch configuration file has problems.
     #[error("{diagnostics}")]
     Config {

@@ -10,8 +10,8 @@
 //!   number and time, and a per-taxel status;
 //! - **sources** ([`TouchSource`]): something that scans at its own period
 //!   and always offers the latest complete scan and its age — the simulated
-//!   sensor ([`SimulatedSensor`]), a replay ([`ReplaySource`]), later the real
-//!   sensor's driver;
+//!   sensor ([`SimulatedSensor`]), a replay ([`ReplaySource`]), a real skin
+//!   sending frames over UDP ([`UdpSkin`], in the [`wire`] format);
 //! - **contacts to pressure** ([`ContactMapper`], [`ContactLoad`]): how
 //!   contact forces from physics become taxel pressures, spread through the
 //!   skin, and whether a contact point lies on covered skin at all
@@ -34,7 +34,8 @@
 //!
 //! What this crate is not: it has no physics (the simulator computes the
 //! contacts and calls [`SimulatedSensor::set_contacts`]), no control (the
-//! controller reads [`TouchReadouts`]) and no hardware driver yet.
+//! controller reads [`TouchReadouts`]) and no driver of a particular skin: a
+//! real skin's firmware (or a bridge beside it) sends [`wire`] frames.
 //!
 //! ```
 //! use saen_model::Robot;
@@ -71,6 +72,8 @@ mod readout;
 mod rng;
 mod simulated;
 mod source;
+mod udp;
+pub mod wire;
 pub mod workload;
 
 pub use bare::{BareSkin, bare_skin};
@@ -83,3 +86,4 @@ pub use frame::{TaxelStatus, TouchFrame};
 pub use readout::{Contact, LinkLoad, LocationId, MAX_PRESSURE, Reading, TouchReadouts};
 pub use simulated::SimulatedSensor;
 pub use source::{ReplaySource, Scan, TouchSource};
+pub use udp::{MAX_DRAIN, SkinStats, UdpSkin};

@@ -1,12 +1,17 @@
 //! `saen emulate`: a hardware file's servos on a pseudo-terminal, until Ctrl-C (or the
-//! vanish fault).
+//! vanish fault), and optionally a touch skin sending taxel frames over UDP.
 
+use std::net::{Ipv4Addr, SocketAddr};
 use std::time::Duration;
 
 use miette::{Result, miette};
 use saen_dynamixel::HardwareConfig;
-use saen_dynamixel::emulator::{Emulator, Faults, LinkedPty};
+use saen_dynamixel::emulator::{Emulator, Faults, LinkedPty, SkinSender};
 use saen_session::StopFlag;
+use saen_touch::TaxelStatus;
+use saen_touch::frame_file::frame_from_json;
+
+use super::touch::{default_settings, press_frame};
 
 use crate::args::EmulateArgs;
 
@@ -72,10 +77,76 @@ fn faults(args: &EmulateArgs) -> Result<Faults> {
     })
 }
 
+/// The skin's frame from `--skin-press` or `--skin-frame`, if either is given.
+fn skin_pressures(args: &EmulateArgs, hw: &HardwareConfig) -> Result<Option<Vec<f32>>> {
+    let robot = &hw.robot;
+    let frame = if let Some(path) = &args.skin_frame {
+        let text = saen_model::config::read_text(path)
+            .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
+        let (frame, _) = frame_from_json(
+            &text,
+            &path.display().to_string(),
+            Some(robot.hand.taxels.len()),
+        )
+        .map_err(|e| miette!("{e}"))?;
+        frame
+    } else if !args.skin_press.is_empty() {
+        press_frame(robot, &args.skin_press, &default_settings())?
+    } else {
+        return Ok(None);
+    };
+    let values = frame.pressure.iter().zip(&frame.status);
+    // A faulty taxel goes out as NaN, as a skin flags one.
+    let pressures = values
+        .map(|(&p, &s)| if s == TaxelStatus::Ok { p as f32 } else { f32::NAN })
+        .collect();
+    Ok(Some(pressures))
+}
+
+/// A skin sender, if the arguments ask for one.
+fn skin_sender(args: &EmulateArgs, hw: &HardwareConfig) -> Result<Option<SkinSender>> {
+    let Some(pressures) = skin_pressures(args, hw)? else {
+        return Ok(None);
+    };
+    let to: SocketAddr = match (&args.skin_to, &hw.skin) {
+        (Some(text), _) => text
+            .parse()
+            .map_err(|_| miette!("--skin-to {text}: expected IP:PORT"))?,
+        (None, Some(skin)) if skin.udp.ip().is_unspecified() => {
+            (Ipv4Addr::LOCALHOST, skin.udp.port()).into()
+        }
+        (None, Some(skin)) => skin.udp,
+        (None, None) => {
+            return Err(miette!(
+                "the emulated skin needs --skin-to IP:PORT (the hardware file has no [skin])"
+            ));
+        }
+    };
+    if let Some(s) = args.skin_stop_after
+        && !(s.is_finite() && s >= 0.0)
+    {
+        return Err(miette!("--skin-stop-after must be ≥ 0 s"));
+    }
+    let period = hw.skin.as_ref().map_or(0.02, |s| s.scan_period_s);
+    let sender = SkinSender::new(
+        to,
+        pressures,
+        Duration::from_secs_f64(period),
+        args.skin_stop_after,
+    )
+    .map_err(|e| miette!("{e}"))?;
+    eprintln!(
+        "saen emulate: a skin sends taxel frames to {to} every {:.1} ms",
+        period * 1e3
+    );
+    Ok(Some(sender))
+}
+
 pub fn run(args: &EmulateArgs) -> Result<()> {
     let faults = faults(args)?;
     let hw = HardwareConfig::load(&args.hardware).map_err(|e| miette!("{e}"))?;
     let mut emulator = Emulator::new(&hw, faults).map_err(|e| miette!("{e}"))?;
+    let skin = skin_sender(args, &hw)?;
     let mut pty = LinkedPty::open(&args.link).map_err(|e| miette!("{e}"))?;
     eprintln!(
         "saen emulate: {} servos of `{}` on {} (Ctrl-C stops)",
@@ -84,10 +155,21 @@ pub fn run(args: &EmulateArgs) -> Result<()> {
         args.link.display()
     );
     let stop = StopFlag::ctrl_c();
-    let stats = emulator
-        .serve_on(&mut pty, &|| stop.is_raised())
-        .map_err(|e| miette!("{e}"))?;
+    let done = StopFlag::new();
+    let skin = skin.map(|sender| {
+        let (start, stop, done) = (emulator.run_start(), stop.clone(), done.clone());
+        std::thread::spawn(move || sender.run(&start, &|| stop.is_raised() || done.is_raised()))
+    });
+    let served = emulator.serve_on(&mut pty, &|| stop.is_raised());
+    done.raise();
     drop(pty);
+    if let Some(sent) = skin.and_then(|h| h.join().ok()) {
+        eprintln!(
+            "saen emulate: skin sent {} frames ({} sends failed)",
+            sent.frames, sent.failed
+        );
+    }
+    let stats = served.map_err(|e| miette!("{e}"))?;
     eprintln!(
         "saen emulate: {} packets, {} sync reads, {} goal writes, {} bad CRCs in, {} corrupted out{}",
         stats.packets,

@@ -25,17 +25,29 @@ fn settings(args: &TouchArgs) -> Result<TouchConfig> {
             TouchConfig::from_toml(&Source::new(path.display().to_string(), text))
                 .map_err(|e| miette!("{e}"))
         }
-        None => {
-            let mut c = TouchConfig::default();
-            c.sensor.spread = 0.0025;
-            Ok(c)
-        }
+        None => Ok(default_settings()),
     }
 }
 
+/// The touch settings without `--config`: the defaults with a 2.5 mm spread.
+pub(crate) fn default_settings() -> TouchConfig {
+    let mut c = TouchConfig::default();
+    c.sensor.spread = 0.0025;
+    c
+}
+
 fn pressed_frame(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Result<TouchFrame> {
+    press_frame(robot, &args.press, config)
+}
+
+/// The frame the simulated skin (with `config`) makes of `press` (each `LOCATION=NEWTONS`).
+pub(crate) fn press_frame(
+    robot: &Robot,
+    press: &[String],
+    config: &TouchConfig,
+) -> Result<TouchFrame> {
     let mut contacts = Vec::new();
-    for p in &args.press {
+    for p in press {
         let (name, force) = p
             .split_once('=')
             .ok_or_else(|| miette!("--press {p}: expected LOCATION=NEWTONS"))?;

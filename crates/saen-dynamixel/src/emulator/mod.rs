@@ -9,13 +9,16 @@
 
 mod motor;
 mod pty;
+mod skin;
 pub mod wire;
 
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, OnceLock};
 use std::time::{Duration, Instant};
 
 pub use motor::SimServo;
 pub use pty::LinkedPty;
+pub use skin::{SkinSender, SkinSent};
 
 use crate::config::HardwareConfig;
 use crate::table;
@@ -51,6 +54,12 @@ pub enum EmulatorError {
         /// The error.
         #[source]
         source: std::io::Error,
+    },
+    /// The emulated skin cannot send.
+    #[error("emulated skin: {reason}")]
+    Skin {
+        /// Why.
+        reason: String,
     },
     /// A fault names a servo ID the file does not have.
     #[error("fault for servo {id}: the hardware file has no such servo")]
@@ -104,7 +113,7 @@ pub struct Emulator {
     faults: Faults,
     rng: u64,
     last: Instant,
-    run_start: Option<Instant>,
+    run_start: Arc<OnceLock<Instant>>,
     stats: EmulatorStats,
 }
 
@@ -134,7 +143,7 @@ impl Emulator {
             rng: faults.seed.max(1),
             faults,
             last: Instant::now(),
-            run_start: None,
+            run_start: Arc::new(OnceLock::new()),
             stats: EmulatorStats::default(),
         })
     }
@@ -150,7 +159,12 @@ impl Emulator {
     }
 
     fn run_time(&self) -> Option<f64> {
-        self.run_start.map(|s| s.elapsed().as_secs_f64())
+        self.run_start.get().map(|s| s.elapsed().as_secs_f64())
+    }
+
+    /// The run start (first torque on), shared with a [`SkinSender`] on another thread.
+    pub fn run_start(&self) -> Arc<OnceLock<Instant>> {
+        Arc::clone(&self.run_start)
     }
 
     fn silent(&self, id: u8) -> bool {
@@ -318,8 +332,8 @@ impl Emulator {
             }
             _ => Err(error::DATA_RANGE),
         };
-        if self.servos[k].torque_on() && self.run_start.is_none() {
-            self.run_start = Some(Instant::now());
+        if self.servos[k].torque_on() && self.run_start.get().is_none() {
+            let _ = self.run_start.set(Instant::now());
             self.stats.started = true;
         }
         result
@@ -337,8 +351,8 @@ impl Emulator {
                 let _ = self.servos[k].write(address, &group[1..]);
             }
         }
-        if self.run_start.is_none() && self.servos.iter().any(SimServo::torque_on) {
-            self.run_start = Some(Instant::now());
+        if self.run_start.get().is_none() && self.servos.iter().any(SimServo::torque_on) {
+            let _ = self.run_start.set(Instant::now());
             self.stats.started = true;
         }
     }

@@ -51,7 +51,9 @@ pub trait Plant {
     fn read(&mut self, q: &mut [f64], qdot: &mut [f64]) -> Result<(), PlantError>;
 
     /// The latest complete touch scan and its age, if the hand has a touch
-    /// sensor and has scanned at least once.
+    /// sensor and has scanned at least once. `None` also when the source's
+    /// latest scan is too old to use (a real skin that stopped sending): the
+    /// runner then reads "no data" at every location.
     fn touch(&mut self) -> Option<Scan<'_>>;
 
     /// Sends one command per DOF: a position for [`Actuation::Position`]

@@ -17,14 +17,15 @@ impl Runner {
         let Some(readouts) = self.readouts.as_mut() else {
             return Ok(());
         };
-        if let Some(scan) = plant.touch()
-            && self.last_scan != Some(scan.frame.seq)
-        {
+        // No scan (none yet, or the source's latest is stale: a real skin that stopped
+        // sending) reads as no data everywhere, so no force event fires on old pressure.
+        let Some(scan) = plant.touch() else {
+            self.forces.fill(ForceReading::NoData);
+            return Ok(());
+        };
+        if self.last_scan != Some(scan.frame.seq) {
             self.last_scan = Some(scan.frame.seq);
             readouts.update(scan.frame).map_err(|e| e.to_string())?;
-        }
-        if self.last_scan.is_none() {
-            return Ok(());
         }
         for (f, id) in self.forces.iter_mut().zip(&self.touch_ids) {
             *f = match id.map(|id| readouts.force(id)) {

@@ -9,3 +9,4 @@ mod frame_file;
 mod picture;
 mod readout;
 mod simulated;
+mod wire;

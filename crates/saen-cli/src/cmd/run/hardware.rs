@@ -99,6 +99,12 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
     );
     let timing = plant.timing();
     println!("overruns: {} of {} cycles", timing.overruns, end.cycles);
+    if let Some(s) = plant.skin_stats() {
+        println!(
+            "skin: {} frames, {} malformed, {} of another size, {} out of order",
+            s.frames, s.malformed, s.wrong_size, s.out_of_order
+        );
+    }
     if let Some(trip) = plant.tripped() {
         eprintln!("error: safe hold: {trip}");
     }
