@@ -219,7 +219,10 @@ mod tests {
         send(&tx, to, 8, 400, &[3.0, 4.0]);
         settle(&mut skin, 1.0, 5);
         let s = skin.stats();
-        assert_eq!((s.frames, s.malformed, s.wrong_size, s.out_of_order), (2, 1, 1, 1));
+        assert_eq!(
+            (s.frames, s.malformed, s.wrong_size, s.out_of_order),
+            (2, 1, 1, 1)
+        );
         let scan = skin.latest(1.0).unwrap();
         assert_eq!(scan.frame.pressure, vec![3.0, 4.0]);
         assert_eq!(scan.frame.seq, 3, "sequence gaps are kept");

@@ -98,7 +98,13 @@ fn skin_pressures(args: &EmulateArgs, hw: &HardwareConfig) -> Result<Option<Vec<
     let values = frame.pressure.iter().zip(&frame.status);
     // A faulty taxel goes out as NaN, as a skin flags one.
     let pressures = values
-        .map(|(&p, &s)| if s == TaxelStatus::Ok { p as f32 } else { f32::NAN })
+        .map(|(&p, &s)| {
+            if s == TaxelStatus::Ok {
+                p as f32
+            } else {
+                f32::NAN
+            }
+        })
         .collect();
     Ok(Some(pressures))
 }

@@ -12,13 +12,18 @@ const TASK: &str = "tasks/hardware/right-hand-first-move.toml";
 const SLACK: &str = "crates/saen-dynamixel/tests/data/right-hand-slack.toml";
 
 /// A `saen emulate` process; killed when dropped.
-struct Emulator(Child);
+pub struct Emulator(pub Child);
 
 impl Emulator {
     fn start(link: &Path, faults: &[&str]) -> Self {
+        Self::start_with(Path::new(SLACK), link, faults)
+    }
+
+    /// `saen emulate <hardware> --link <link> <args…>`, once the link exists.
+    pub fn start_with(hardware: &Path, link: &Path, faults: &[&str]) -> Self {
         let child = Command::new(env!("CARGO_BIN_EXE_saen"))
             .arg("emulate")
-            .arg(SLACK)
+            .arg(hardware)
             .arg("--link")
             .arg(link)
             .args(faults)

@@ -104,15 +104,17 @@ mod tests {
     fn it_sends_frames_and_goes_quiet_after_the_stop_time() {
         let rx = UdpSocket::bind("127.0.0.1:0").unwrap();
         let to = rx.local_addr().unwrap();
-        let sender = SkinSender::new(to, vec![1.0, 2.0], Duration::from_millis(2), Some(0.0))
-            .unwrap();
+        let sender =
+            SkinSender::new(to, vec![1.0, 2.0], Duration::from_millis(2), Some(0.0)).unwrap();
         let start = OnceLock::new();
         start.set(Instant::now()).unwrap();
         // Stop time 0 after a run start already passed: nothing is sent.
         assert_eq!(sender.run(&start, &|| false).frames, 0);
         let sender = SkinSender::new(to, vec![1.0, 2.0], Duration::from_millis(2), None).unwrap();
         let t0 = Instant::now();
-        let sent = sender.run(&OnceLock::new(), &|| t0.elapsed() > Duration::from_millis(30));
+        let sent = sender.run(&OnceLock::new(), &|| {
+            t0.elapsed() > Duration::from_millis(30)
+        });
         assert!(sent.frames >= 2, "{sent:?}");
         let mut buf = [0u8; 64];
         let n = rx.recv(&mut buf).unwrap();
