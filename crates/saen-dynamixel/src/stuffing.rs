@@ -9,28 +9,13 @@
 //! 256 (found on the LEAP hand's emulated sideways joints resting at raw 2045). Without this
 //! repair every such reply counts as corrupted and the watchdog trips the run.
 //!
-//! [`repair`] removes the stuffing bytes that are left and accepts the result only if
-//! stuffing it again and de-stuffing that the way `dynamixel2` does gives back exactly what
-//! `dynamixel2` handed out: the repair cannot turn a corrupted packet into plausible data.
+//! [`repair`] finds the data that, stuffed as a servo does and de-stuffed the way
+//! `dynamixel2` does, gives exactly what `dynamixel2` handed out, and accepts it only if it
+//! is the one such data: the repair cannot turn a corrupted packet into plausible data.
 //! Fixed-size buffers, no allocation.
 
 /// The largest parameter field repaired (bytes).
 pub const MAX: usize = 32;
-
-/// Correct de-stuffing of `data` into `out`; returns the length.
-fn unstuff(data: &[u8], out: &mut [u8; MAX]) -> usize {
-    let mut n = 0;
-    let mut i = 0;
-    while i < data.len() {
-        out[n] = data[i];
-        n += 1;
-        if n >= 3 && out[n - 3..n] == [0xFF, 0xFF, 0xFD] && data.get(i + 1) == Some(&0xFD) {
-            i += 1;
-        }
-        i += 1;
-    }
-    n
-}
 
 /// Correct stuffing of `data` into `out`; `None` if it does not fit.
 fn stuff(data: &[u8], out: &mut [u8; MAX]) -> Option<usize> {
@@ -66,27 +51,73 @@ fn unstuff_as_dynamixel2(data: &mut [u8]) -> usize {
     data.len() - deleted
 }
 
-/// The parameters `params` (as `dynamixel2` de-stuffed them) should have been `out`: fills
-/// it and returns `true` if `params` is `out` with stuffing bytes `dynamixel2` missed.
-pub fn repair(params: &[u8], out: &mut [u8]) -> bool {
-    if params.len() > MAX {
-        return false;
-    }
-    let mut data = [0u8; MAX];
-    let n = unstuff(params, &mut data);
-    if n != out.len() {
-        return false;
-    }
+/// Whether `data`, stuffed by a servo and de-stuffed by `dynamixel2`, arrives as `params`.
+fn arrives_as(data: &[u8], params: &[u8]) -> bool {
     let mut again = [0u8; MAX];
-    let Some(m) = stuff(&data[..n], &mut again) else {
+    let Some(m) = stuff(data, &mut again) else {
         return false;
     };
     let k = unstuff_as_dynamixel2(&mut again[..m]);
-    if again[..k] != *params {
+    again[..k] == *params
+}
+
+/// The most stuffing bytes `dynamixel2` may have missed in one repaired reply.
+const MAX_MISSED: usize = 3;
+
+/// The parameters `params` (as `dynamixel2` de-stuffed them) should have been `out.len()`
+/// bytes: finds the data that arrives as `params` when `params.len() − out.len()` of its
+/// `FD` bytes are dropped, fills `out` and returns `true` if exactly one such data exists
+/// (an ambiguous or impossible reply stays unrepaired: it counts as corrupted).
+pub fn repair(params: &[u8], out: &mut [u8]) -> bool {
+    let Some(extra) = params.len().checked_sub(out.len()) else {
+        return false;
+    };
+    if extra == 0 || extra > MAX_MISSED || params.len() > MAX {
         return false;
     }
-    out.copy_from_slice(&data[..n]);
-    true
+    let mut fds = [0usize; MAX];
+    let mut nfd = 0;
+    for (i, _) in params.iter().enumerate().filter(|(_, b)| **b == 0xFD) {
+        fds[nfd] = i;
+        nfd += 1;
+    }
+    if nfd < extra {
+        return false;
+    }
+    // Every choice of `extra` FD positions to drop, in lexicographic order.
+    let mut pick = [0usize; MAX_MISSED];
+    for (k, p) in pick.iter_mut().enumerate().take(extra) {
+        *p = k;
+    }
+    let (mut found, mut candidate) = (false, [0u8; MAX]);
+    loop {
+        let mut n = 0;
+        for (i, &b) in params.iter().enumerate() {
+            if !pick[..extra].iter().any(|&k| fds[k] == i) {
+                candidate[n] = b;
+                n += 1;
+            }
+        }
+        if arrives_as(&candidate[..n], params) {
+            if found && out[..] != candidate[..n] {
+                return false;
+            }
+            out.copy_from_slice(&candidate[..n]);
+            found = true;
+        }
+        // Next combination.
+        let mut j = extra;
+        while j > 0 && pick[j - 1] == nfd - extra + j - 1 {
+            j -= 1;
+        }
+        if j == 0 {
+            return found;
+        }
+        pick[j - 1] += 1;
+        for k in j..extra {
+            pick[k] = pick[k - 1] + 1;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -130,9 +161,20 @@ mod tests {
             let mut out = [0u8; 10];
             if got.len() == 10 {
                 prop_assert_eq!(&got, &data);
-            } else {
-                prop_assert!(repair(&got, &mut out));
+            } else if repair(&got, &mut out) {
                 prop_assert_eq!(&out[..], &data[..]);
+            } else {
+                // Refused only when another data arrives the same way (ambiguous).
+                let mut other = false;
+                for i in 0..got.len() {
+                    for j in i..got.len() {
+                        let d: Vec<u8> = got.iter().enumerate()
+                            .filter(|(k, _)| *k != i && (j == i || *k != j))
+                            .map(|(_, b)| *b).collect();
+                        other |= d.len() == 10 && d != data && arrives_as(&d, &got);
+                    }
+                }
+                prop_assert!(other, "refused an unambiguous reply");
             }
         }
     }
