@@ -112,8 +112,7 @@ fn issue_11_killing_the_leap_emulator_mid_run_gives_a_safe_hold_and_a_readable_r
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    // Kill the emulator (SIGKILL: no goodbye) 0.8 s into the run (the first State ends
-    // at 0.5 s).
+    // Kill the emulator (SIGKILL: no goodbye) 0.8 s into the run (the task takes 2.8 s).
     let mut stderr = BufReader::new(run.stderr.take().unwrap());
     let mut line = String::new();
     while stderr.read_line(&mut line).unwrap() > 0 && !line.contains("torque on") {
@@ -127,7 +126,10 @@ fn issue_11_killing_the_leap_emulator_mid_run_gives_a_safe_hold_and_a_readable_r
     let out = run.wait_with_output().unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{stdout}{rest}");
-    assert!(stdout.contains("close → open"), "{stdout}");
+    // Mid-run: started, not finished (on a loaded machine the plant may lag the wall clock,
+    // so which State it was in is not asserted).
+    assert!(stdout.contains("→ close      start"), "{stdout}");
+    assert!(!stdout.contains("→ done"), "{stdout}");
     assert!(stdout.contains("stopped by an error"), "{stdout}");
     assert!(rest.contains("error: safe hold: "), "{rest}");
     let rec = Record::read(&record).unwrap();
