@@ -8,7 +8,8 @@
 //! - [`HardwareConfig`]: the hardware file (TOML, checked like task files: every problem at
 //!   once as `file:line:col`, unknown keys with a "did you mean") mapping each DOF of a robot
 //!   model to a servo — bus ID, direction, zero offset, gear ratio, operating mode, gains,
-//!   current limit — plus port, baud, watchdog thresholds and exit behaviour;
+//!   current limit — plus port, baud, watchdog thresholds, exit behaviour and an optional
+//!   touch skin;
 //! - [`DynamixelPlant`]: per cycle one sync read (present current, velocity, position of every
 //!   servo in one 10-byte read) and one sync write of goal positions, torque switched on only
 //!   after the present pose has been made the goal (no jump), a hold then torque off at exit;
@@ -27,9 +28,10 @@
 //!
 //! ## What it is not
 //!
-//! No kinematics and no control (the task runner does those), no touch skin (a hand with a
-//! skin brings its own touch source), and no real-time scheduling: the plant paces itself
-//! with `sleep` to the task's period and counts overruns.
+//! No kinematics and no control (the task runner does those), no skin driver (a `[skin]` in
+//! the hardware file makes the plant read taxel frames from UDP through
+//! [`saen_touch::UdpSkin`]; the emulator can send them), and no real-time scheduling: the
+//! plant paces itself with `sleep` to the task's period and counts overruns.
 
 #![warn(missing_docs)]
 
