@@ -174,6 +174,14 @@ pub struct RunArgs {
     /// link).
     #[arg(long, requires = "hardware")]
     pub port: Option<PathBuf>,
+    /// Run the hardware cycle's thread under SCHED_FIFO at this priority (1–99); an error
+    /// where not permitted.
+    #[arg(long, requires = "hardware", value_name = "1-99")]
+    pub rt_priority: Option<u8>,
+    /// Lock the process's memory (mlockall) before the hardware cycle starts; an error
+    /// where not permitted.
+    #[arg(long, requires = "hardware")]
+    pub lock_memory: bool,
 }
 
 /// `saen emulate`.

@@ -30,8 +30,9 @@
 //!
 //! No kinematics and no control (the task runner does those), no skin driver (a `[skin]` in
 //! the hardware file makes the plant read taxel frames from UDP through
-//! [`saen_touch::UdpSkin`]; the emulator can send them), and no real-time scheduling: the
-//! plant paces itself with `sleep` to the task's period and counts overruns.
+//! [`saen_touch::UdpSkin`]; the emulator can send them). The plant paces itself with
+//! `sleep` to the task's period and counts overruns; SCHED_FIFO and locked memory are
+//! [`RealtimeOptions`] the caller applies to the thread that runs the cycle.
 
 #![warn(missing_docs)]
 
@@ -39,6 +40,7 @@ pub mod config;
 pub mod emulator;
 mod error;
 mod plant;
+pub mod realtime;
 mod stuffing;
 pub mod table;
 pub mod watchdog;
@@ -46,4 +48,5 @@ pub mod watchdog;
 pub use config::{HardwareConfig, ServoConfig};
 pub use error::HardwareError;
 pub use plant::{CycleTiming, DynamixelPlant};
+pub use realtime::{RealtimeError, RealtimeOptions};
 pub use watchdog::Trip;

@@ -141,3 +141,44 @@ fn issue_11_killing_the_leap_emulator_mid_run_gives_a_safe_hold_and_a_readable_r
     assert!(rec.metrics.iter().any(|m| m.name == "cycle.read_ms"));
     assert!(!rec.joints.is_empty());
 }
+
+#[test]
+fn issue_11_real_time_flags_apply_or_fail_with_a_clear_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let hw = slack_leap_hand(dir.path());
+    let link = dir.path().join("leap");
+    let _emu = Emulator::start_with(&hw, &link, &[]);
+    let (hw, link) = (hw.to_str().unwrap(), link.to_str().unwrap());
+    let base = [
+        "run",
+        TASK,
+        "--hardware",
+        hw,
+        "--port",
+        link,
+        "--until",
+        "0.3",
+        "--quiet",
+    ];
+    let with = |extra: &[&str]| {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        crate::common::saen(&a)
+    };
+    let out = with(&["--rt-priority", "0"]);
+    assert_eq!(out.code, 1, "{}", out.stderr);
+    assert!(out.stderr.contains("outside 1..=99"), "{}", out.stderr);
+    // Permitted (root, CAP_SYS_NICE, an rtprio limit) or refused, never silently ignored.
+    let out = with(&["--rt-priority", "5", "--lock-memory"]);
+    if out.code == 0 {
+        assert!(
+            out.stderr
+                .contains("control thread: memory locked, SCHED_FIFO priority 5"),
+            "{}",
+            out.stderr
+        );
+    } else {
+        assert_eq!(out.code, 1, "{}", out.stderr);
+        assert!(out.stderr.contains("not permitted here"), "{}", out.stderr);
+    }
+}

@@ -1,12 +1,13 @@
-//! `saen run --hardware FILE [--port PATH]`: the task on a Dynamixel servo hand (or an
-//! emulator's link). The session paces itself through the plant; the record gets the
-//! per-cycle timings as metrics (`cycle.read_ms`, `cycle.control_ms`, `cycle.write_ms`,
-//! `cycle.overruns`).
+//! `saen run --hardware FILE [--port PATH] [--rt-priority N] [--lock-memory]`: the task on a
+//! Dynamixel servo hand (or an emulator's link). The session runs on its own thread (under
+//! SCHED_FIFO and with locked memory when asked) and paces itself through the plant; the
+//! record gets the per-cycle timings as metrics (`cycle.read_ms`, `cycle.control_ms`,
+//! `cycle.write_ms`, `cycle.overruns`).
 
 use std::process::ExitCode;
 
 use miette::{Result, miette};
-use saen_dynamixel::{DynamixelPlant, HardwareConfig};
+use saen_dynamixel::{DynamixelPlant, HardwareConfig, RealtimeOptions};
 use saen_record::RunInfo;
 use saen_session::{
     CycleView, Observer, ObserverError, Pacing, Progress, Recording, SessionEnd, run_session,
@@ -84,13 +85,32 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
     let recording = super::live::recording(record_path.as_deref(), live.as_ref(), &info, &runner)?;
     let mut observer = HardwareObserver { recording };
     let mut progress = Progress::new(&runner, args.until, args.quiet);
-    let observers: &mut [&mut dyn Observer<DynamixelPlant>] = &mut [&mut progress, &mut observer];
-    let result = run_session(
-        &mut runner,
-        &mut plant,
-        &session_options(args, Pacing::AsFastAsPossible),
-        observers,
-    );
+    let realtime = RealtimeOptions {
+        fifo_priority: args.rt_priority,
+        lock_memory: args.lock_memory,
+    };
+    let options = session_options(args, Pacing::AsFastAsPossible);
+    // The cycle on its own thread, with the real-time settings applied to that thread only
+    // (the progress line and the record are observers called from it).
+    let result = std::thread::scope(|scope| {
+        let cycle = std::thread::Builder::new()
+            .name("saen-cycle".into())
+            .spawn_scoped(scope, || {
+                let set = realtime.apply().map_err(|e| e.to_string())?;
+                if realtime != RealtimeOptions::default() {
+                    eprintln!("saen: control thread: {set}");
+                }
+                let observers: &mut [&mut dyn Observer<DynamixelPlant>] =
+                    &mut [&mut progress, &mut observer];
+                run_session(&mut runner, &mut plant, &options, observers).map_err(|e| e.to_string())
+            });
+        match cycle {
+            Ok(handle) => handle
+                .join()
+                .unwrap_or_else(|_| Err("the control thread panicked".to_string())),
+            Err(e) => Err(format!("cannot start the control thread: {e}")),
+        }
+    });
     let how = plant.close();
     let end = result.map_err(|e| miette!("{e} (exit: {how})"))?;
     print!(
