@@ -11,7 +11,7 @@ use saen_model::LinkId;
 use super::Sim;
 use crate::SimError;
 use crate::convert::{point_to, pose_from, pose_to};
-use crate::plant::mounts::WELD_FREQUENCY;
+use crate::robot::mounts::WELD_FREQUENCY;
 use crate::scenario::Seat;
 
 impl Sim {

@@ -11,7 +11,7 @@ use super::{BodyKind, PendingStep, Sim};
 use crate::contacts::LinkContacts;
 use crate::hooks::Hooks;
 use crate::objects::{build_object, build_static};
-use crate::plant::build::{actuation_of, build_robot};
+use crate::robot::build::{actuation_of, build_robot};
 use crate::scenario::{Placement, Scenario};
 use crate::{SimConfig, SimError};
 
@@ -95,7 +95,7 @@ impl Sim {
             if sim.body_index.contains_key(body) {
                 continue;
             }
-            let link = crate::plant::build::link_id(&sim.robot.model, k);
+            let link = crate::robot::build::link_id(&sim.robot.model, k);
             let name = sim.robot.model.link(link).name.clone();
             sim.register(name, BodyKind::Link(link), *body);
         }

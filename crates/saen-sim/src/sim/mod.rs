@@ -20,7 +20,7 @@ use crate::SimConfig;
 use crate::contacts::LinkContacts;
 use crate::hooks::Hooks;
 use crate::objects::ObjectState;
-use crate::plant::{Actuation, RobotPlant};
+use crate::robot::{Actuation, RobotMultibody};
 use crate::scenario::OperatorStep;
 
 /// Index of a body in [`Sim::bodies`].
@@ -94,7 +94,7 @@ pub struct Sim {
     pub(crate) world: PhysicsWorld,
     pub(crate) hooks: Hooks,
     pub(crate) robot: Robot,
-    pub(crate) plant: RobotPlant,
+    pub(crate) plant: RobotMultibody,
     pub(crate) actuation: Vec<Actuation>,
     pub(crate) bodies: Vec<BodyInfo>,
     pub(crate) body_index: HashMap<RigidBodyHandle, BodyId>,

@@ -8,7 +8,7 @@ use super::{BodyId, BodyInfo, Sim};
 use crate::contacts::{self, LinkContacts};
 use crate::convert::{pose_from, rot_from};
 use crate::objects::PaperState;
-use crate::plant::{Actuation, AttachmentError};
+use crate::robot::{Actuation, AttachmentError};
 use crate::{SimConfig, SimError};
 
 /// A jointed object's joint and its angle.

@@ -17,11 +17,11 @@ use std::collections::HashMap;
 
 use rapier3d::prelude::*;
 
-use super::{Actuation, RobotPlant};
+use super::{Actuation, RobotMultibody};
 use crate::convert::vec_to;
 use crate::{ServoConfig, SimError};
 
-impl RobotPlant {
+impl RobotMultibody {
     /// Stores a command vector (DOF order): servo targets are clamped into the
     /// DOF's limits, efforts into ±its effort limit.
     pub fn set_commands(&mut self, commands: &[f64]) -> Result<(), SimError> {

@@ -18,13 +18,13 @@
 //! palm by a fixed impulse joint (softened to [`WELD_FREQUENCY`]). The
 //! chain's multibody then has a free 6-DOF root; the weld's residual error
 //! is measured by
-//! [`RobotPlant::attachment_error`](super::RobotPlant::attachment_error).
+//! [`RobotMultibody::attachment_error`](super::RobotMultibody::attachment_error).
 
 use nalgebra::IsometryMatrix3;
 use rapier3d::prelude::*;
 use saen_model::{JointKind, Robot};
 
-use super::RobotPlant;
+use super::RobotMultibody;
 use crate::convert::{pose_from, pose_to};
 
 /// Share of a moving body's mass properties given to the mounts welded to
@@ -54,7 +54,7 @@ pub(crate) struct Mount {
     pub in_parent: IsometryMatrix3<f64>,
     /// Whether the parent moves: the mount is then dynamic and welded.
     pub dynamic: bool,
-    /// The weld, once [`RobotPlant::release_mounts`] has made it.
+    /// The weld, once [`RobotMultibody::release_mounts`] has made it.
     pub weld: Option<ImpulseJointHandle>,
 }
 
@@ -119,7 +119,7 @@ pub(crate) fn split_mass(
 }
 
 /// Inserts a mount at `base` (moved into place by the posture update),
-/// fixed for now: [`RobotPlant::release_mounts`] makes the dynamic ones
+/// fixed for now: [`RobotMultibody::release_mounts`] makes the dynamic ones
 /// dynamic after the servos have been tuned on fixed-based chains.
 pub(crate) fn insert_mount(
     world: &mut PhysicsWorld,
@@ -156,7 +156,7 @@ pub struct AttachmentError {
     pub angle: f64,
 }
 
-impl RobotPlant {
+impl RobotMultibody {
     /// Makes the dynamic mounts dynamic and welds each to its parent.
     pub fn release_mounts(&mut self, world: &mut PhysicsWorld) {
         for m in &mut self.mounts {

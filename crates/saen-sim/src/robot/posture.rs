@@ -3,9 +3,9 @@
 
 use rapier3d::prelude::*;
 
-use super::{Actuation, RobotPlant, joint_state};
+use super::{Actuation, RobotMultibody, joint_state};
 
-impl RobotPlant {
+impl RobotMultibody {
     /// Puts the robot in posture `q` (DOF order, already checked), coupled
     /// joints following, all at rest; servo set points follow.
     pub fn set_posture(&mut self, world: &mut PhysicsWorld, q: &[f64]) {

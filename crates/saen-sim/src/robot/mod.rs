@@ -76,7 +76,7 @@ pub(crate) struct CoupledSlot {
 
 /// The robot inside the physics world.
 #[derive(Debug, Clone)]
-pub(crate) struct RobotPlant {
+pub(crate) struct RobotMultibody {
     pub model: Arc<Model>,
     /// World pose of the base (root link) frame.
     pub base: IsometryMatrix3<f64>,
@@ -110,7 +110,7 @@ pub(crate) fn joint_state(
     Some((f64::from(q), f64::from(qd)))
 }
 
-impl RobotPlant {
+impl RobotMultibody {
     /// Refreshes `q` and `qd` from the multibody.
     pub fn read_state(&mut self, multibodies: &MultibodyJointSet) {
         for (i, d) in self.dofs.iter().enumerate() {

@@ -6,7 +6,7 @@ use nalgebra::{IsometryMatrix3, Rotation3, Unit, Vector3};
 use rapier3d::prelude::*;
 use saen_model::{JointId, JointKind, LinkId, Model, Robot};
 
-use super::{Actuation, CoupledSlot, DofSlot, RobotPlant, mounts};
+use super::{Actuation, CoupledSlot, DofSlot, RobotMultibody, mounts};
 use crate::convert::{mat_to, point_to, pose_to};
 use crate::{SimConfig, SimError, shapes};
 
@@ -140,7 +140,7 @@ pub(crate) fn build_robot(
     robot: &Robot,
     base: &IsometryMatrix3<f64>,
     config: &SimConfig,
-) -> Result<(RobotPlant, Vec<(RigidBodyHandle, RigidBodyHandle)>), SimError> {
+) -> Result<(RobotMultibody, Vec<(RigidBodyHandle, RigidBodyHandle)>), SimError> {
     let model = Arc::clone(&robot.model);
     let lay = layout(&model);
     let actuation = actuation_of(robot);
@@ -300,7 +300,7 @@ pub(crate) fn build_robot(
         .collect();
     let n = dofs.len();
     Ok((
-        RobotPlant {
+        RobotMultibody {
             model,
             base: *base,
             link_body,
