@@ -23,7 +23,7 @@ use std::fmt;
 use std::sync::Arc;
 
 use nalgebra::{Matrix3, Point3, Rotation3, Unit, Vector3};
-use saen_model::config::did_you_mean;
+use saen_config::did_you_mean;
 use saen_model::{BodyPoint, Robot};
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};

@@ -1,5 +1,5 @@
 //! The hardware file: which servo drives which DOF, how, on which bus, and how the watchdog
-//! judges the bus. TOML, read through `saen_model::config` so that every problem is reported
+//! judges the bus. TOML, read through `saen_config` so that every problem is reported
 //! at once as `file:line:col`, unknown keys with a "did you mean" (reference:
 //! docs/hardware.md).
 
@@ -8,8 +8,8 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
+use saen_config::{Collector, Source, TableReader, Value, did_you_mean, parse_document};
 use saen_model::Robot;
-use saen_model::config::{Collector, Source, TableReader, Value, did_you_mean, parse_document};
 
 use crate::HardwareError;
 use crate::table::{Mode, VELOCITY_UNIT, position_to_rad, rad_to_position};
@@ -432,7 +432,7 @@ struct HardwareConfigParts {
 impl HardwareConfig {
     /// Reads and checks a hardware file.
     pub fn load(path: &Path) -> Result<Self, HardwareError> {
-        let text = saen_model::config::read_text(path).map_err(|source| HardwareError::Io {
+        let text = saen_config::read_text(path).map_err(|source| HardwareError::Io {
             path: path.to_path_buf(),
             source,
         })?;

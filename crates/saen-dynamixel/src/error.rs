@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use saen_model::config::Diagnostics;
+use saen_config::Diagnostics;
 
 /// Errors of the hardware file, opening the bus and preparing the servos.
 #[derive(Debug, thiserror::Error)]

@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::PathBuf;
 
-use crate::config::Diagnostics;
+use saen_config::Diagnostics;
 
 /// Which element of a robot description a [`Problem`] is about.
 #[derive(Debug, Clone, PartialEq, Eq)]

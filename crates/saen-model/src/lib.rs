@@ -43,7 +43,6 @@
 
 #![warn(missing_docs)]
 
-pub mod config;
 mod error;
 pub mod hand;
 pub mod kinematics;

@@ -3,9 +3,9 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use crate::config::{Source, did_you_mean};
 use crate::hand::HandDescription;
 use crate::{Location, Model, ModelError, shipped, urdf};
+use saen_config::{Source, did_you_mean};
 
 /// Where a robot was loaded from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -33,7 +33,7 @@ pub struct Robot {
 }
 
 fn read(path: &Path) -> Result<String, ModelError> {
-    crate::config::read_text(path).map_err(|source| ModelError::Io {
+    saen_config::read_text(path).map_err(|source| ModelError::Io {
         path: path.to_path_buf(),
         source,
     })
@@ -96,9 +96,9 @@ impl Robot {
             let source = Source::new(path.display().to_string(), text);
             let Some(rel) = crate::hand::urdf_key(&source) else {
                 return Err(ModelError::Config {
-                    diagnostics: Box::new(crate::config::Diagnostics {
+                    diagnostics: Box::new(saen_config::Diagnostics {
                         source,
-                        items: vec![crate::config::Diagnostic::error(
+                        items: vec![saen_config::Diagnostic::error(
                             "a hand description needs `urdf = \"<file>.urdf\"` to name its robot",
                             Some(0..0),
                         )],

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use pyo3::prelude::*;
-use saen_model::config::{Diagnostics, Severity};
+use saen_config::{Diagnostics, Severity};
 use saen_task::TaskError;
 use saen_task::file::load_task;
 

@@ -4,7 +4,7 @@
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
-use saen_model::config::Diagnostics;
+use saen_config::Diagnostics;
 
 create_exception!(
     saen,

@@ -55,12 +55,10 @@ impl Model {
             (Some(at), None) => Ok(self.robot.location(at).map_err(saen_err)?.body_point()),
             (None, Some(link)) => {
                 let id = m.link_id(link).ok_or_else(|| {
-                    let hint = saen_model::config::did_you_mean(
-                        link,
-                        m.links().iter().map(|l| l.name.as_str()),
-                    )
-                    .map(|s| format!(" (did you mean `{s}`?)"))
-                    .unwrap_or_default();
+                    let hint =
+                        saen_config::did_you_mean(link, m.links().iter().map(|l| l.name.as_str()))
+                            .map(|s| format!(" (did you mean `{s}`?)"))
+                            .unwrap_or_default();
                     saen_err(format!("unknown link `{link}`{hint}"))
                 })?;
                 let [x, y, z] = point.unwrap_or([0.0; 3]);

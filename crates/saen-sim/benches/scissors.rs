@@ -16,8 +16,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use saen_config::Source;
 use saen_model::Robot;
-use saen_model::config::Source;
 use saen_sim::{Scenario, Sim, SimConfig};
 
 #[path = "../tests/saen_sim/support.rs"]

@@ -1,7 +1,7 @@
 //! Errors of the simulator: building a plant, commanding it, stepping it.
 
+use saen_config::Diagnostics;
 use saen_model::ModelError;
-use saen_model::config::Diagnostics;
 
 /// Why the simulator could not be built or could not go on.
 ///

@@ -78,8 +78,8 @@ mod robot;
 pub mod scenario;
 mod shapes;
 mod sim;
-pub mod sweep;
 mod sim_plant;
+pub mod sweep;
 
 pub use config::{ContactConfig, ServoConfig, SimConfig};
 pub use contacts::{ContactPoint, LinkContacts};

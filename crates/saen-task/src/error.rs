@@ -1,6 +1,6 @@
 //! Errors of task building, loading and running.
 
-use saen_model::config::Diagnostics;
+use saen_config::Diagnostics;
 
 fn hint(s: &Option<String>) -> String {
     s.as_ref()

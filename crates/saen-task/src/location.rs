@@ -69,7 +69,7 @@ impl LocationTable {
             .link_id(link)
             .ok_or_else(|| TaskError::UnknownLink {
                 name: link.to_string(),
-                suggestion: saen_model::config::did_you_mean(
+                suggestion: saen_config::did_you_mean(
                     link,
                     robot.model.links().iter().map(|l| l.name.as_str()),
                 )

@@ -1,4 +1,4 @@
-//! Touch settings from TOML, read through `saen_model::config` (every
+//! Touch settings from TOML, read through `saen_config` (every
 //! problem at once, `file:line:col`, unknown keys with "did you mean").
 //!
 //! ```toml
@@ -27,7 +27,7 @@
 //! Other files embed the same two tables (e.g. a scenario's `[touch]`) and
 //! read them with [`TouchConfig::from_table`].
 
-use saen_model::config::{Collector, Source, TableReader, parse_document};
+use saen_config::{Collector, Source, TableReader, parse_document};
 
 use crate::{ReadoutConfig, SensorConfig, TouchError};
 

@@ -1,6 +1,6 @@
 //! Errors of the touch sensor layer.
 
-use saen_model::config::Diagnostics;
+use saen_config::Diagnostics;
 
 /// Errors from setting up or feeding the touch sensor.
 #[derive(Debug, thiserror::Error)]

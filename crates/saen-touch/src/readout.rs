@@ -155,11 +155,8 @@ impl TouchReadouts {
             Some(i) => Ok(LocationId(i)),
             None => Err(TouchError::UnknownLocation {
                 name: name.to_string(),
-                suggestion: saen_model::config::did_you_mean(
-                    name,
-                    self.names.iter().map(String::as_str),
-                )
-                .map(str::to_string),
+                suggestion: saen_config::did_you_mean(name, self.names.iter().map(String::as_str))
+                    .map(str::to_string),
             }),
         }
     }

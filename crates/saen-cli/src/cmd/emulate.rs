@@ -81,7 +81,7 @@ fn faults(args: &EmulateArgs) -> Result<Faults> {
 fn skin_pressures(args: &EmulateArgs, hw: &HardwareConfig) -> Result<Option<Vec<f32>>> {
     let robot = &hw.robot;
     let frame = if let Some(path) = &args.skin_frame {
-        let text = saen_model::config::read_text(path)
+        let text = saen_config::read_text(path)
             .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
         let (frame, _) = frame_from_json(
             &text,

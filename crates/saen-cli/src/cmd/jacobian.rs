@@ -31,12 +31,10 @@ pub fn run(args: &JacobianArgs) -> Result<()> {
         (Some(at), _, _) => robot.location(at).map_err(|e| miette!("{e}"))?.body_point(),
         (None, Some(link), Some(p)) => {
             let id = m.link_id(link).ok_or_else(|| {
-                let hint = saen_model::config::did_you_mean(
-                    link,
-                    m.links().iter().map(|l| l.name.as_str()),
-                )
-                .map(|s| format!(" (did you mean `{s}`?)"))
-                .unwrap_or_default();
+                let hint =
+                    saen_config::did_you_mean(link, m.links().iter().map(|l| l.name.as_str()))
+                        .map(|s| format!(" (did you mean `{s}`?)"))
+                        .unwrap_or_default();
                 miette!("unknown link `{link}`{hint}")
             })?;
             let xyz = parse::numbers(p, "--point")?;

@@ -11,7 +11,7 @@ use crate::parse;
 pub fn run(args: &SolveArgs) -> Result<()> {
     let robot = parse::robot(&args.robot)?;
     let path = args.request.display();
-    let text = saen_model::config::read_text(&args.request)
+    let text = saen_config::read_text(&args.request)
         .into_diagnostic()
         .map_err(|e| miette!("{path}: cannot read: {e}"))?;
     let req: Request = serde_json::from_str(&text).map_err(|e| {

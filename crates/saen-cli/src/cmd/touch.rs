@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use miette::{IntoDiagnostic, Result, miette};
+use saen_config::Source;
 use saen_model::Robot;
-use saen_model::config::Source;
 use saen_touch::frame_file::{frame_from_json, frame_to_json};
 use saen_touch::picture::{PictureOptions, layout_svg};
 use saen_touch::{
@@ -20,7 +20,7 @@ use crate::parse;
 fn settings(args: &TouchArgs) -> Result<TouchConfig> {
     match &args.config {
         Some(path) => {
-            let text = saen_model::config::read_text(path)
+            let text = saen_config::read_text(path)
                 .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
             TouchConfig::from_toml(&Source::new(path.display().to_string(), text))
                 .map_err(|e| miette!("{e}"))
@@ -84,7 +84,7 @@ pub(crate) fn press_frame(
 
 fn frame_of(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Result<Option<TouchFrame>> {
     if let Some(path) = &args.frame {
-        let text = saen_model::config::read_text(path)
+        let text = saen_config::read_text(path)
             .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
         let (frame, _) = frame_from_json(
             &text,

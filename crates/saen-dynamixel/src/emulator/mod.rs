@@ -412,11 +412,7 @@ mod tests {
             "/../../hardware/right-hand.toml"
         ))
         .unwrap();
-        HardwareConfig::from_source(
-            &saen_model::config::Source::new("rh", text),
-            Path::new("rh"),
-        )
-        .unwrap()
+        HardwareConfig::from_source(&saen_config::Source::new("rh", text), Path::new("rh")).unwrap()
     }
 
     fn instruction(id: u8, instruction: u8, params: &[u8]) -> Incoming {

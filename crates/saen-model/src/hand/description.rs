@@ -5,8 +5,8 @@ use std::collections::HashMap;
 use nalgebra::{Point3, Unit, Vector3};
 
 use super::TaxelLayout;
-use crate::config::did_you_mean;
 use crate::{BodyPoint, LinkId, ModelError};
+use saen_config::did_you_mean;
 
 /// Which hand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -36,10 +36,10 @@ use nalgebra::{Point3, Unit, Vector3};
 use super::generate::hand_locations;
 use super::taxel_file::{PatchSpec, expand, read_patches, skip_patches};
 use super::{Finger, Hand, HandDescription, Location, Palm, Segment, Side, TaxelLayout};
-use crate::config::{
+use crate::{LinkId, Model};
+use saen_config::{
     Collector, Diagnostics, Source, TableReader, Value, did_you_mean, parse_document,
 };
-use crate::{LinkId, Model};
 
 /// The `urdf = "…"` key of a hand description, read without a model.
 pub(crate) fn urdf_key(source: &Source) -> Option<String> {

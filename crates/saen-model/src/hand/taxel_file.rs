@@ -17,7 +17,7 @@
 use super::naming::qualified;
 use super::taxels::{PalmFace, PatchSurface};
 use super::{Hand, TaxelLayout};
-use crate::config::{TableReader, Value, did_you_mean};
+use saen_config::{TableReader, Value, did_you_mean};
 
 /// Largest taxel count of one patch (a typo guard, not a sensor limit).
 const MAX_PATCH_TAXELS: usize = 100_000;

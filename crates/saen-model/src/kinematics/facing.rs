@@ -89,7 +89,7 @@ impl Facing {
                 None => {
                     return Err(ModelError::UnknownDof {
                         name: (*d).to_string(),
-                        suggestion: crate::config::did_you_mean(d, names.iter().copied())
+                        suggestion: saen_config::did_you_mean(d, names.iter().copied())
                             .map(str::to_string),
                     });
                 }

@@ -93,7 +93,7 @@ fn resolve_mimic(
     let mut seen = vec![start];
     while let Some(m) = &specs[cur].mimic {
         let Some(&leader) = by_name.get(m.leader.as_str()) else {
-            let hint = crate::config::did_you_mean(&m.leader, by_name.keys().copied())
+            let hint = saen_config::did_you_mean(&m.leader, by_name.keys().copied())
                 .map(|s| format!(" (did you mean `{s}`?)"))
                 .unwrap_or_default();
             return Err(format!("mimic names unknown joint `{}`{hint}", m.leader));
@@ -145,7 +145,7 @@ impl Model {
             let find = |n: &str, role: &str, problems: &mut Vec<Problem>| {
                 let found = link_idx.get(n).copied();
                 if found.is_none() {
-                    let hint = crate::config::did_you_mean(n, link_idx.keys().copied())
+                    let hint = saen_config::did_you_mean(n, link_idx.keys().copied())
                         .map(|s| format!(" (did you mean `{s}`?)"))
                         .unwrap_or_default();
                     problems.push(Problem::new(

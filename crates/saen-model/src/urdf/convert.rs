@@ -220,12 +220,12 @@ fn attach_lines(problems: &mut [Problem], elements: &[ElementPos], text: &str) {
 pub fn model_from_urdf_str(text: &str, file: &str) -> Result<Model, ModelError> {
     // The XML reader recurses per element level (a stack overflow at
     // 20,000); a URDF needs 5.
-    if let Some(at) = crate::config::xml_depth(text, crate::config::MAX_XML_DEPTH) {
+    if let Some(at) = saen_config::xml_depth(text, saen_config::MAX_XML_DEPTH) {
         return Err(ModelError::UrdfParse {
             file: file.to_string(),
             message: format!(
                 "elements nested deeper than {} levels at byte {at} (docs/limits.md)",
-                crate::config::MAX_XML_DEPTH
+                saen_config::MAX_XML_DEPTH
             ),
         });
     }

@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use saen_model::config::Source;
+use saen_config::Source;
 use saen_model::{HandDescription, Kinematics, Robot};
 
 #[test]

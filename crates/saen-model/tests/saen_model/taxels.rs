@@ -1,6 +1,6 @@
 //! Taxel layouts: coverage of the shipped hands, geometry, file errors.
 
-use saen_model::config::Source;
+use saen_config::Source;
 use saen_model::hand::PatchSurface;
 use saen_model::{HandDescription, Robot};
 

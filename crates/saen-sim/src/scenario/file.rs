@@ -1,4 +1,4 @@
-//! Scenario files (TOML), read through `saen_model::config`: every problem
+//! Scenario files (TOML), read through `saen_config`: every problem
 //! is reported at once with its `file:line:col`, unknown keys are errors
 //! with "did you mean". Names of DOFs and hand locations are checked when
 //! the simulator is built (they need the robot).
@@ -62,8 +62,8 @@
 use std::path::Path;
 
 use nalgebra::{IsometryMatrix3, Rotation3, Translation3, Vector3};
+use saen_config::{Collector, Source, TableReader, Value, parse_document};
 use saen_model::Shape;
-use saen_model::config::{Collector, Source, TableReader, Value, parse_document};
 
 use super::{
     Action, Material, ObjectKind, ObjectSpec, OperatorStep, PaperSpec, Part, Placement, RobotSetup,
@@ -559,7 +559,7 @@ impl Scenario {
 
     /// Reads a scenario file.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        let text = saen_model::config::read_text(path).map_err(|source| ScenarioError::Io {
+        let text = saen_config::read_text(path).map_err(|source| ScenarioError::Io {
             path: path.to_path_buf(),
             source,
         })?;

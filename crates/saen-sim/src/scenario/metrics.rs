@@ -3,7 +3,7 @@
 //! whether an object was lifted or is squeezed.
 
 use nalgebra::Point3;
-use saen_model::config::TableReader;
+use saen_config::TableReader;
 
 /// A point fixed on a scenario body, in the body frame (m).
 #[derive(Debug, Clone, PartialEq)]

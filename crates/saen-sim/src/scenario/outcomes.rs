@@ -20,7 +20,7 @@
 //! (the body is absent) are skipped, except by `final`. `after = t` (s)
 //! ignores samples before simulated time `t`.
 
-use saen_model::config::{Diagnostic, TableReader, did_you_mean};
+use saen_config::{Diagnostic, TableReader, did_you_mean};
 
 use super::MetricSpec;
 

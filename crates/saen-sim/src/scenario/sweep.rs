@@ -19,7 +19,7 @@
 //! ```
 
 use nalgebra::{IsometryMatrix3, Rotation3, Translation3, Vector3};
-use saen_model::config::{Diagnostic, TableReader, Value, did_you_mean};
+use saen_config::{Diagnostic, TableReader, Value, did_you_mean};
 
 use super::{Action, ObjectKind, Placement, Scenario, Trigger};
 

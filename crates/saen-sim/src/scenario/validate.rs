@@ -40,7 +40,7 @@ impl Scenario {
                     Some(UnknownState {
                         step: i + 1,
                         state: state.clone(),
-                        suggestion: saen_model::config::did_you_mean(state, states.iter().copied())
+                        suggestion: saen_config::did_you_mean(state, states.iter().copied())
                             .map(str::to_string),
                     })
                 }

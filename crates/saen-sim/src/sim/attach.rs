@@ -21,7 +21,7 @@ impl Sim {
         model.link_id(name).ok_or_else(|| SimError::Unknown {
             kind: "link",
             name: name.to_string(),
-            suggestion: saen_model::config::did_you_mean(
+            suggestion: saen_config::did_you_mean(
                 name,
                 model.link_ids().map(|l| model.link(l).name.as_str()),
             )

@@ -4,8 +4,8 @@ use std::collections::HashMap;
 
 use nalgebra::IsometryMatrix3;
 use rapier3d::prelude::*;
+use saen_config::did_you_mean;
 use saen_model::Robot;
-use saen_model::config::did_you_mean;
 
 use super::{BodyKind, PendingStep, Sim};
 use crate::contacts::LinkContacts;

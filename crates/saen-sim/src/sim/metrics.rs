@@ -86,7 +86,7 @@ impl Sim {
         self.body_id(name).ok_or_else(|| SimError::Unknown {
             kind: "body",
             name: name.to_string(),
-            suggestion: saen_model::config::did_you_mean(
+            suggestion: saen_config::did_you_mean(
                 name,
                 self.bodies.iter().map(|b| b.name.as_str()),
             )
@@ -163,7 +163,7 @@ impl Sim {
                         return Err(SimError::Unknown {
                             kind: "object joint",
                             name: joint.clone(),
-                            suggestion: saen_model::config::did_you_mean(
+                            suggestion: saen_config::did_you_mean(
                                 joint,
                                 names.map(|p| p.name.as_str()),
                             )

@@ -1,7 +1,7 @@
 //! Reading the simulator: joint states, poses, contacts, objects.
 
 use nalgebra::{IsometryMatrix3, Translation3, Vector3};
-use saen_model::config::did_you_mean;
+use saen_config::did_you_mean;
 use saen_model::{LinkId, Location};
 
 use super::{BodyId, BodyInfo, Sim};

@@ -1,7 +1,7 @@
 //! Scenario files: the shipped scissors scene loads and runs; a bad file
 //! reports every problem at once.
 
-use saen_model::config::Source;
+use saen_config::Source;
 use saen_sim::{Scenario, ScenarioError, Sim, SimConfig};
 
 use crate::common;

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use saen_model::config::Source;
+use saen_config::Source;
 use saen_sim::sweep::{SweepOptions, VariantRun, run_indexed, sweep};
 use saen_sim::{Scenario, ScenarioError};
 use saen_task::file::load_task;

@@ -2,7 +2,7 @@
 //! States, States that would hang, gains unstable for the period, the same
 //! location twice in one Action.
 
-use saen_model::config::{Collector, Diagnostic};
+use saen_config::{Collector, Diagnostic};
 
 use super::load::StateIr;
 use crate::action::{Gain, PointReference};

@@ -3,7 +3,7 @@
 use std::ops::Range;
 
 use nalgebra::{Point3, Vector3};
-use saen_model::config::{TableReader, did_you_mean};
+use saen_config::{TableReader, did_you_mean};
 
 use super::points::{AtIr, read_at};
 

@@ -1,6 +1,6 @@
 //! Reading gains and weights: a number, 6 numbers (diagonal) or 6×6 rows.
 
-use saen_model::config::Value;
+use saen_config::Value;
 
 use crate::Gain;
 

@@ -6,9 +6,7 @@ use std::collections::HashMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use saen_model::config::{
-    Collector, Diagnostic, Source, TableReader, did_you_mean, parse_document,
-};
+use saen_config::{Collector, Diagnostic, Source, TableReader, did_you_mean, parse_document};
 use saen_model::{ModelError, Robot};
 
 use super::check::check_network;
@@ -311,7 +309,7 @@ fn assemble(
 
 /// Loads and checks a task file. Errors carry every problem found.
 pub fn load_task(path: &Path) -> Result<LoadedTask, TaskError> {
-    let text = saen_model::config::read_text(path).map_err(|e| TaskError::Io {
+    let text = saen_config::read_text(path).map_err(|e| TaskError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     })?;

@@ -3,7 +3,7 @@
 use std::ops::Range;
 
 use nalgebra::{Point3, Rotation3, Vector3};
-use saen_model::config::{TableReader, Value};
+use saen_config::{TableReader, Value};
 
 use super::gains::{gain, weight};
 use crate::Gain;

@@ -2,8 +2,8 @@
 //! of this size could follow, and States that switch every cycle without
 //! time passing. The limits are in docs/limits.md.
 
+use saen_config::{Collector, Diagnostic};
 use saen_model::Robot;
-use saen_model::config::{Collector, Diagnostic};
 
 use super::events::EventKindIr;
 use super::load::StateIr;

@@ -1,6 +1,6 @@
 //! Touch settings files: every problem at once, with positions.
 
-use saen_model::config::Source;
+use saen_config::Source;
 use saen_touch::{TouchConfig, TouchError};
 
 #[test]

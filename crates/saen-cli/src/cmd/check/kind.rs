@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use saen_model::config::{Collector, Source, TableReader, parse_document};
+use saen_config::{Collector, Source, TableReader, parse_document};
 
 /// The kinds of file `saen check` knows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,7 +59,7 @@ pub fn detect(path: &Path, text: &str) -> Option<FileKind> {
 /// go to a throw-away collector: the real check reports them.
 fn from_keys(text: &str) -> Option<FileKind> {
     // Too deep to read: checked as a task, whose check reports the depth.
-    if saen_model::config::toml_depth(text, saen_model::config::MAX_TOML_DEPTH).is_some() {
+    if saen_config::toml_depth(text, saen_config::MAX_TOML_DEPTH).is_some() {
         return Some(FileKind::Task);
     }
     let source = Source::new("", text);

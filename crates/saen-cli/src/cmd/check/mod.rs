@@ -69,7 +69,7 @@ fn exit(v: Verdict) -> ExitCode {
 
 /// Checks one file as the kind it is; prints its verdict.
 pub fn check_file(path: &Path) -> Verdict {
-    let text = match saen_model::config::read_text(path) {
+    let text = match saen_config::read_text(path) {
         Ok(t) => t,
         Err(e) => {
             eprintln!("error: cannot read `{}`: {e}", path.display());

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use saen_model::config::Source;
+use saen_config::Source;
 use saen_model::{ModelError, Robot};
 use saen_touch::{TouchConfig, TouchError};
 

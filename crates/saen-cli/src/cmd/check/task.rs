@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use saen_model::config::{Collector, Severity, Source, TableReader, parse_document};
+use saen_config::{Collector, Severity, Source, TableReader, parse_document};
 use saen_task::TaskError;
 use saen_task::file::load_task;
 
@@ -12,7 +12,7 @@ use super::{Verdict, scenario};
 pub fn check(path: &Path) -> Verdict {
     match load_task(path) {
         Ok(loaded) => {
-            let warnings = saen_model::config::Diagnostics {
+            let warnings = saen_config::Diagnostics {
                 source: loaded.source.clone(),
                 items: loaded.warnings.clone(),
             };

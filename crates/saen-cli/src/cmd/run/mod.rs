@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use miette::{IntoDiagnostic, Result, miette};
-use saen_model::config::Diagnostics;
+use saen_config::Diagnostics;
 use saen_record::RunInfo;
 use saen_session::{
     Observer, Pacing, Progress, Recording, SessionEnd, SessionOptions, StopFlag, run_session,

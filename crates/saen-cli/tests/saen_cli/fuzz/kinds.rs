@@ -8,9 +8,9 @@
 use std::path::Path;
 use std::sync::{Arc, OnceLock};
 
+use saen_config::Source;
 use saen_control::request::{Request, solve};
 use saen_dynamixel::HardwareConfig;
-use saen_model::config::Source;
 use saen_model::{BodyPoint, HandDescription, Kinematics, Model, Robot};
 use saen_sim::{Scenario, Sim, SimConfig};
 use saen_task::file::load_task_str;

@@ -1,4 +1,11 @@
-//! Reading TOML configuration files with every problem reported at once.
+//! saen-config: reading saen's TOML configuration files with every problem
+//! reported at once.
+//!
+//! It is the one diagnostics layer under hand descriptions (saen-model), task
+//! files (saen-task), scenarios (saen-sim), touch settings (saen-touch) and
+//! hardware files (saen-dynamixel), so that they all report the same way. It is
+//! not a schema library: each reader asks for its keys through a
+//! [`TableReader`] and decides what they mean. It knows nothing of robots.
 //!
 //! saen's configuration files (hand descriptions, task files, scenarios) are
 //! read through [`TableReader`], which records each problem — a missing key, a
