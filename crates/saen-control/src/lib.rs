@@ -45,6 +45,7 @@ mod point;
 pub mod reference;
 mod report;
 pub mod request;
+pub mod rotation;
 pub mod stability;
 #[cfg(feature = "stages")]
 pub mod stages;

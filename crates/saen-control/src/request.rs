@@ -22,7 +22,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 
-use nalgebra::{Matrix3, Point3, Rotation3, Unit, Vector3};
+use nalgebra::{Point3, Rotation3, Unit, Vector3};
 use saen_config::did_you_mean;
 use saen_model::{BodyPoint, Robot};
 use serde::de::{self, MapAccess, Visitor};
@@ -417,20 +417,10 @@ fn rotation(index: usize, rows: &[[f64; 3]; 3]) -> Result<Rotation3<f64>, Reques
     for (r, row) in rows.iter().enumerate() {
         finite(|| format!("points[{index}].position.rotation[{r}]"), row)?;
     }
-    let m = Matrix3::from_fn(|i, j| rows[i][j]);
-    let orth = (m.transpose() * m - Matrix3::identity()).norm();
-    if orth > 1e-6 || m.determinant() <= 0.0 {
-        return Err(RequestError::Invalid {
-            index,
-            reason: "`position.rotation` is not a rotation matrix (orthonormal rows, det +1, within 1e-6)",
-        });
-    }
-    Ok(Rotation3::from_matrix_eps(
-        &m,
-        1e-15,
-        50,
-        Rotation3::identity(),
-    ))
+    crate::rotation::from_rows(rows).ok_or(RequestError::Invalid {
+        index,
+        reason: "`position.rotation` is not a rotation matrix (orthonormal rows within 1e-6, determinant +1)",
+    })
 }
 
 fn reference(index: usize, p: &PointRequest) -> Result<Reference, RequestError> {

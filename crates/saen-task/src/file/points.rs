@@ -84,18 +84,16 @@ fn rotation(v: &Value<'_>) -> Option<Rotation3<f64>> {
     if r.len() != 3 {
         return None;
     }
-    let m = nalgebra::Matrix3::new(
-        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
-    );
-    let ortho = (m.transpose() * m - nalgebra::Matrix3::identity()).norm();
-    if ortho > 1e-6 || m.determinant() < 0.0 {
+    // The same check as `saen solve` requests (saen_control::rotation).
+    let rot = saen_control::rotation::from_rows(&[r[0], r[1], r[2]]);
+    if rot.is_none() {
         v.error(format!(
-            "`{}` is not a rotation matrix (orthonormal, det = +1)",
-            v.path()
+            "`{}` {}",
+            v.path(),
+            saen_control::rotation::NOT_A_ROTATION
         ));
-        return None;
     }
-    Some(Rotation3::from_matrix_unchecked(m))
+    rot
 }
 
 fn orientation(t: &TableReader<'_>) -> Option<OrientationGoal> {
