@@ -41,13 +41,9 @@ mod tests {
         let id = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         assert!(from_rows(&id).is_some());
         let c = std::f64::consts::FRAC_1_SQRT_2;
-        // A file's 4-digit rounding of a 45° turn passes and comes out exact.
-        let r = from_rows(&[
-            [0.7071068, -0.7071068, 0.0],
-            [0.7071068, 0.7071068, 0.0],
-            [0.0, 0.0, 1.0],
-        ])
-        .unwrap();
+        // A file's 7-digit rounding of a 45° turn passes and comes out exact.
+        let a = (c * 1e7).round() / 1e7;
+        let r = from_rows(&[[a, -a, 0.0], [a, a, 0.0], [0.0, 0.0, 1.0]]).unwrap();
         assert!((r.matrix()[(0, 0)] - c).abs() < 1e-12);
         let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
         assert!(from_rows(&reflection).is_none());
