@@ -1,7 +1,7 @@
 //! Reading TaskBuilder arguments: gains, weights, vectors, orientations,
 //! each checked (finite, ≥ 0 where it must be) as the task file reader does.
 
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::Vector3;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use saen_task::{Gain, OrientationGoal};
@@ -64,13 +64,14 @@ pub fn orientation(v: Option<&Bound<'_, PyAny>>) -> PyResult<OrientationGoal> {
         };
     }
     let rows: [[f64; 3]; 3] = v.extract()?;
-    let m = Matrix3::from_fn(|r, c| rows[r][c]);
-    let orthonormal =
-        (m.transpose() * m - Matrix3::identity()).norm() < 1e-6 && m.determinant() > 0.0;
-    if !orthonormal {
-        return Err(PyValueError::new_err(
-            "orientation: the matrix is not a rotation",
-        ));
-    }
-    Ok(OrientationGoal::To(Rotation3::from_matrix_unchecked(m)))
+    // The same check (and the same re-orthonormalisation) as task files and
+    // `saen solve` requests, so a built task equals its file.
+    saen_control::rotation::from_rows(&rows)
+        .map(OrientationGoal::To)
+        .ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "orientation: the matrix {}",
+                saen_control::rotation::NOT_A_ROTATION
+            ))
+        })
 }
