@@ -375,13 +375,7 @@ fn finish(
     }
     summary.set_item("time_in_state", time_in)?;
     summary.set_item("entries", entries)?;
-    let loops = st
-        .entries
-        .iter()
-        .copied()
-        .max()
-        .unwrap_or(0)
-        .saturating_sub(1);
+    let loops = st.loops_completed();
     summary.set_item("loops", loops)?;
     summary.set_item("peak_E", st.peak_e.0)?;
     summary.set_item("peak_E_time", st.peak_e.1)?;

@@ -49,13 +49,7 @@ pub fn text(
             );
         }
     }
-    let loops = st
-        .entries
-        .iter()
-        .copied()
-        .max()
-        .unwrap_or(0)
-        .saturating_sub(1);
+    let loops = st.loops_completed();
     let _ = writeln!(out, "loops completed: {loops}");
     let _ = writeln!(out, "peak E: {:.3e} at {:.3} s", st.peak_e.0, st.peak_e.1);
     if st.held_cycles + st.saturated_cycles + st.conflicts > 0 {

@@ -9,9 +9,8 @@ use saen_dynamixel::HardwareConfig;
 use saen_dynamixel::emulator::{Emulator, Faults, LinkedPty, SkinSender};
 use saen_session::StopFlag;
 use saen_touch::TaxelStatus;
-use saen_touch::frame_file::frame_from_json;
 
-use super::touch::{default_settings, press_frame};
+use super::touch::{default_settings, press_frame, read_frame_file};
 
 use crate::args::EmulateArgs;
 
@@ -81,15 +80,7 @@ fn faults(args: &EmulateArgs) -> Result<Faults> {
 fn skin_pressures(args: &EmulateArgs, hw: &HardwareConfig) -> Result<Option<Vec<f32>>> {
     let robot = &hw.robot;
     let frame = if let Some(path) = &args.skin_frame {
-        let text = saen_config::read_text(path)
-            .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
-        let (frame, _) = frame_from_json(
-            &text,
-            &path.display().to_string(),
-            Some(robot.hand.taxels.len()),
-        )
-        .map_err(|e| miette!("{e}"))?;
-        frame
+        read_frame_file(robot, path)?
     } else if !args.skin_press.is_empty() {
         press_frame(robot, &args.skin_press, &default_settings())?
     } else {

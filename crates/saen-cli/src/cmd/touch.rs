@@ -82,17 +82,22 @@ pub(crate) fn press_frame(
     Ok(frame)
 }
 
+/// A frame file (JSON, docs/touch.md) for `robot`'s taxels.
+pub(crate) fn read_frame_file(robot: &Robot, path: &Path) -> Result<TouchFrame> {
+    let text = saen_config::read_text(path)
+        .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
+    let (frame, _) = frame_from_json(
+        &text,
+        &path.display().to_string(),
+        Some(robot.hand.taxels.len()),
+    )
+    .map_err(|e| miette!("{e}"))?;
+    Ok(frame)
+}
+
 fn frame_of(robot: &Robot, args: &TouchArgs, config: &TouchConfig) -> Result<Option<TouchFrame>> {
     if let Some(path) = &args.frame {
-        let text = saen_config::read_text(path)
-            .map_err(|e| miette!("{}: cannot read: {e}", path.display()))?;
-        let (frame, _) = frame_from_json(
-            &text,
-            &path.display().to_string(),
-            Some(robot.hand.taxels.len()),
-        )
-        .map_err(|e| miette!("{e}"))?;
-        return Ok(Some(frame));
+        return read_frame_file(robot, path).map(Some);
     }
     if args.press.is_empty() {
         return Ok(None);

@@ -49,3 +49,15 @@ pub struct RunStats {
     /// Conflict notices (E above the task's threshold).
     pub conflicts: u64,
 }
+
+impl RunStats {
+    /// Loops completed: entries of the most entered State, less the first.
+    pub fn loops_completed(&self) -> u32 {
+        self.entries
+            .iter()
+            .copied()
+            .max()
+            .unwrap_or(0)
+            .saturating_sub(1)
+    }
+}
