@@ -31,6 +31,11 @@ pub(crate) struct Hold {
     pub at: crate::scenario::Placement,
     /// Simulated time at which the operator lets go (s).
     pub until: f64,
+    /// `[N/m, N·m/rad]`: held by a spring (`action = "place"`,
+    /// `hold_stiffness`) instead of kinematically.
+    pub stiffness: Option<[f64; 2]>,
+    /// The spring's fixed anchors and joints, one per body, while it holds.
+    pub springs: Vec<(RigidBodyHandle, ImpulseJointHandle)>,
 }
 
 /// An object at run time.

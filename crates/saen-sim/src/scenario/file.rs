@@ -40,7 +40,10 @@
 //! Part shapes: `box = [x, y, z]`, `sphere = r`, `capsule = { radius,
 //! length }`, `cylinder = { radius, length }` (capsules and cylinders along
 //! the part's z; a capsule's length is its cylindrical part), each with an
-//! optional `pose`. Scissors keys (all optional): `blade_length`,
+//! optional `pose`. `action = "place"`: `object`, `location` (optional: the
+//! pose is then in its frame) and `pose`, `hold` (s, default 0), and
+//! `hold_stiffness = [N/m, N·m/rad]` (optional: the operator holds the object
+//! by a critically damped spring instead of perfectly still). Scissors keys (all optional): `blade_length`,
 //! `blade_width`, `thickness`, `handle_length`, `ring_radius`, `ring_b_radius`, `ring_b_width`, `ring_offset`, `ring_rod`,
 //! `half_mass`, `angle_limits`, `initial_angle`, `edge_offset`,
 //! `pivot_damping`. `action = "fit"` (scissors onto the hand): `object`,
@@ -326,10 +329,25 @@ fn operator_step(t: &TableReader<'_>) -> Option<OperatorStep> {
                 None => pose(t.get("pose")).map(Placement::World),
             };
             let hold = t.get("hold").and_then(|v| v.non_negative()).unwrap_or(0.0);
+            let stiffness = match t.get("hold_stiffness") {
+                None => Some(None),
+                Some(v) => match v.numbers::<2>() {
+                    Some(k) if k.iter().all(|k| *k > 0.0) => Some(Some(k)),
+                    Some(_) => {
+                        v.error(format!(
+                            "`{}.hold_stiffness` must be two positive numbers",
+                            t.path()
+                        ));
+                        None
+                    }
+                    None => None,
+                },
+            };
             Some(Action::Place {
                 object: object?.to_string(),
                 at: at?,
                 hold,
+                stiffness: stiffness?,
             })
         }
         Some("press") => {

@@ -35,6 +35,13 @@ pub enum Action {
         at: Placement,
         /// How long the operator keeps holding it (s).
         hold: f64,
+        /// `Some([linear N/m, angular N·m/rad])`: the operator holds the
+        /// object by a critically damped spring toward the placed pose, so
+        /// fingers closing on a slightly misplaced object push it aside
+        /// instead of storing force against an immovable hold (which is
+        /// released at once when the operator lets go). `None`: held
+        /// kinematically, perfectly still.
+        stiffness: Option<[f64; 2]>,
     },
     /// Presses a hand location with a fingertip-like probe (a sphere of
     /// `radius`) with a constant force along the location's inward normal.

@@ -48,6 +48,8 @@ impl Sim {
         self.objects[i].hold = Some(Hold {
             at: Placement::World(pivot),
             until: self.time() + hold,
+            stiffness: None,
+            springs: Vec::new(),
         });
         self.place(i, true)
     }

@@ -4,6 +4,7 @@
 mod attach;
 mod build;
 mod fit;
+mod hold_spring;
 mod metrics;
 mod operator;
 mod query;

@@ -72,7 +72,12 @@ impl Sim {
     fn perform(&mut self, action: &Action) -> Result<(), SimError> {
         let t = self.time();
         match action {
-            Action::Place { object, at, hold } => {
+            Action::Place {
+                object,
+                at,
+                hold,
+                stiffness,
+            } => {
                 let i = self.object_index(object)?;
                 self.set_present(i, true);
                 // Resolved once: the operator holds the object still in the
@@ -81,8 +86,13 @@ impl Sim {
                 self.objects[i].hold = Some(Hold {
                     at: Placement::World(pose),
                     until: t + hold.max(0.0),
+                    stiffness: *stiffness,
+                    springs: Vec::new(),
                 });
                 self.place(i, true)?;
+                if let Some(k) = stiffness {
+                    self.hold_by_spring(i, *k);
+                }
             }
             Action::Press {
                 location,
@@ -122,7 +132,7 @@ impl Sim {
         };
         let pose = self.resolve(&hold.at)?;
         self.objects[i].pose = pose;
-        let kinematic = self.time() < hold.until;
+        let kinematic = self.time() < hold.until && hold.stiffness.is_none();
         for (_, h, offset) in self.objects[i].bodies.clone() {
             let Some(rb) = self.world.bodies.get_mut(h) else {
                 continue;
@@ -155,6 +165,7 @@ impl Sim {
             };
             if t + 1e-9 >= hold.until {
                 self.objects[i].hold = None;
+                self.let_go_of_spring(&hold.springs);
                 for (_, h, _) in &self.objects[i].bodies {
                     if let Some(rb) = self.world.bodies.get_mut(*h)
                         && !rb.is_dynamic()
@@ -163,8 +174,9 @@ impl Sim {
                     }
                 }
                 self.note_released(i);
-            } else if matches!(hold.at, Placement::AtLocation { .. })
-                || self.objects[i].bodies.is_empty()
+            } else if hold.stiffness.is_none()
+                && (matches!(hold.at, Placement::AtLocation { .. })
+                    || self.objects[i].bodies.is_empty())
             {
                 self.place(i, false)?;
             }

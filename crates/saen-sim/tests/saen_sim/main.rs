@@ -7,6 +7,7 @@ mod common;
 mod determinism;
 mod errors;
 mod grasp;
+mod hold_spring;
 mod pinch;
 mod plant;
 mod press;

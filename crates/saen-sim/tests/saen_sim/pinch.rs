@@ -102,6 +102,7 @@ pub fn pinch_scene(config: SimConfig) -> (Robot, Sim, Vec<f64>) {
                 offset: wrist.inverse() * box_pose,
             },
             hold: HOLD,
+            stiffness: None,
         },
     });
     let sim = Sim::new(&robot, &scenario, config).unwrap();
