@@ -137,14 +137,15 @@ fn issue_7_chopsticks_40_s_outcomes() {
 const CONTACT_TASK: &str = "tasks/chopsticks-contact.toml";
 
 /// Issue 10, Deliver 4, first milestone (`tasks/chopsticks-contact.toml`):
-/// the upper stick is placed and let go, never attached, and stays in the
-/// hand by contact alone for 40 s (≈ 6 s wall in release) while the
-/// forefinger and the middle finger open and close it; the lower stick is
-/// still welded. Asserted as measured in docs/experiments.md: the rear end
-/// within 4 cm of where the operator let go (palm frame; 3.7 mm measured),
-/// ≥ 10 tip-gap cycles ≤ 5 mm → ≥ 30 mm (15), every complete closing ended
-/// by the forefinger's force. Not asserted because not met: the thumb's
-/// force reference, a contact-held lower stick, the sponge.
+/// the upper stick is placed, held by the operator's spring and let go,
+/// never attached, and stays in the hand by contact alone for 40 s (≈ 5 s
+/// wall in release) while the forefinger and the middle finger open and
+/// close it; the lower stick is still welded. Asserted as measured in
+/// docs/experiments.md: the rear end within 4 cm of where the operator let
+/// go (palm frame; 5.1 mm measured), ≥ 10 tip-gap cycles ≤ 5 mm → ≥ 30 mm
+/// (20), every complete closing ended by the forefinger's force. Not
+/// asserted because not met: the thumb's force reference, a contact-held
+/// lower stick, the sponge.
 #[test]
 fn issue_10_chopsticks_contact_upper_stick_held_by_contact_40_s() {
     let (_, rec) = run_recorded(CONTACT_TASK, "40", "chopsticks-contact.mcap");
