@@ -177,9 +177,8 @@ mod tests {
 
     #[test]
     fn read_text_stops_at_the_limit() {
-        let dir = std::env::temp_dir().join(format!("saen-limits-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let p = dir.join("big.txt");
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("big.txt");
         std::fs::write(&p, "x".repeat(100)).unwrap();
         assert!(read_text_limited(&p, 100).is_ok());
         let e = read_text_limited(&p, 99).unwrap_err();

@@ -56,5 +56,5 @@ pub use controller::Controller;
 pub use error::ControlError;
 pub use force::{ForceReadout, NoForces};
 pub use lsq::{Method, Solver};
-pub use point::{ControlPoint, Gain6, Reference, Site};
+pub use point::{ControlPoint, Gain6, MAX_WEIGHT, Reference, Site};
 pub use report::{Conflict, IntegratedError, PointError, Report};

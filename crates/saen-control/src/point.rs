@@ -245,13 +245,21 @@ impl ControlPoint {
     }
 }
 
+/// The largest weight of a control point's axis. Weights are relative (a
+/// point's E share is its weight times its squared residual); past this a
+/// square overflowed: 1e308 gave `E = inf` and an all-zero answer at rank 0
+/// (issue 15). docs/limits.md.
+pub const MAX_WEIGHT: f64 = 1e6;
+
 pub(crate) fn check_weight(w: &[f64; 6], point: usize) -> Result<(), ControlError> {
-    if w.iter().all(|v| v.is_finite() && *v >= 0.0) {
+    if w.iter()
+        .all(|v| v.is_finite() && (0.0..=MAX_WEIGHT).contains(v))
+    {
         Ok(())
     } else {
         Err(ControlError::InvalidPoint {
             point,
-            reason: "weights must be finite and ≥ 0",
+            reason: "weights must be finite, ≥ 0 and ≤ 1e6 (MAX_WEIGHT)",
         })
     }
 }

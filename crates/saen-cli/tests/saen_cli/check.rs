@@ -117,3 +117,108 @@ fn issue_15_check_opens_the_scenario_and_finds_an_unknown_on_enter_state() {
         out.stderr
     );
 }
+
+/// A task with errors and its scenario with errors, in a temp dir: `saen
+/// check` output with the dir's path replaced by `<dir>`.
+fn check_pair(task: &str, scenario: Option<&[u8]>) -> (i32, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let t = dir.path().join("pair.toml");
+    std::fs::write(&t, task).unwrap();
+    if let Some(s) = scenario {
+        std::fs::write(dir.path().join("pair.scenario.toml"), s).unwrap();
+    }
+    let out = saen(&["check", t.to_str().unwrap()]);
+    let shown = format!("{}{}", out.stdout, out.stderr);
+    (
+        out.code,
+        shown.replace(dir.path().to_str().unwrap(), "<dir>"),
+    )
+}
+
+const PAIR_TASK: &str = r#"robot = "right-hand"
+scenario = "pair.scenario.toml"
+start = "press"
+
+[gains]
+kp = -8.0
+
+[states.press]
+points = [{ at = "index.tipp", velocity = [0.0, 0.0, -0.02] }]
+events = [{ event = "TimeUp", after = 1.0, to = "dne" }]
+
+[states.done]
+terminal = true
+"#;
+
+const PAIR_SCENARIO: &str = r#"name = "pair"
+
+[robot]
+name = "right-hand"
+initial = { index_mpc = 0.3 }
+
+[[materials]]
+name = "wood"
+friction = -0.6
+
+[[environment]]
+name = "table"
+material = "wood"
+pose = { position = [0.35, 0.0, -0.04] }
+parts = [{ name = "top", box = [0.2, 0.4, 0.04] }]
+colour = "brown"
+
+[[operator]]
+on_enter = "press"
+action = "press"
+location = "index.distal.frnt"
+force = 1.0
+duration = 0.1
+"#;
+
+#[test]
+fn issue_15_check_reports_every_problem_of_a_task_and_its_scenario_at_once() {
+    let (code, shown) = check_pair(PAIR_TASK, Some(PAIR_SCENARIO.as_bytes()));
+    assert_eq!(code, 1, "{shown}");
+    insta::assert_snapshot!(shown);
+}
+
+#[test]
+fn issue_15_check_of_a_good_task_finds_an_unknown_location_in_its_scenario() {
+    let task = PAIR_TASK
+        .replace("kp = -8.0", "kp = 8.0")
+        .replace("index.tipp", "index.tip")
+        .replace("\"dne\"", "\"done\"");
+    let scenario = PAIR_SCENARIO
+        .replace("index_mpc", "index_mcp")
+        .replace("-0.6", "0.6")
+        .replace("colour = \"brown\"\n", "");
+    let (code, shown) = check_pair(&task, Some(scenario.as_bytes()));
+    assert_eq!(code, 1, "{shown}");
+    insta::assert_snapshot!(shown);
+}
+
+#[test]
+fn issue_15_check_says_when_a_tasks_scenario_is_missing_or_unreadable() {
+    let good = PAIR_TASK
+        .replace("kp = -8.0", "kp = 8.0")
+        .replace("index.tipp", "index.tip")
+        .replace("\"dne\"", "\"done\"");
+    for task in [good.as_str(), PAIR_TASK] {
+        let (code, shown) = check_pair(task, None);
+        assert_eq!(code, 1, "{shown}");
+        assert!(
+            shown.contains(
+                "<dir>/pair.toml:2:12: error: scenario `pair.scenario.toml` cannot be read (<dir>/pair.scenario.toml): "
+            ),
+            "{shown}"
+        );
+        let (code, shown) = check_pair(task, Some(b"name = \"\xff\xfe\"\n"));
+        assert_eq!(code, 1, "{shown}");
+        assert!(
+            shown.contains(
+                "<dir>/pair.toml:2:12: error: scenario `pair.scenario.toml` cannot be read"
+            ) && shown.contains("UTF-8"),
+            "{shown}"
+        );
+    }
+}

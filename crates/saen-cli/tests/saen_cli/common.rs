@@ -29,13 +29,12 @@ pub fn json(args: &[&str]) -> serde_json::Value {
 
 /// `saen run <task> --until <until> --quiet --record <tmp>/<name>`: asserts
 /// that it succeeded and returns its output and the record read back.
-/// `<tmp>` is per test process (two checkouts running the suite at once on
-/// one machine wrote the same file, and one test read the other's record);
-/// the file is removed once read.
+/// `<tmp>` is a fresh directory of this call (two checkouts running the
+/// suite at once on one machine wrote the same file, and one test read the
+/// other's record), removed with the record once read.
 pub fn run_recorded(task: &str, until: &str, name: &str) -> (Output, saen_record::Record) {
-    let dir = std::env::temp_dir().join(format!("saen-cli-runs-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join(name);
     let out = saen(&[
         "run",
         task,
@@ -47,8 +46,34 @@ pub fn run_recorded(task: &str, until: &str, name: &str) -> (Output, saen_record
     ]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
     let rec = saen_record::Record::read(&path).expect("the record reads back");
-    // Read into memory: remove the file so that runs do not pile up in the
-    // temp dir (the empty directory stays: another test may be writing in it).
-    let _ = std::fs::remove_file(&path);
+    // `dir` is dropped here: the record and its directory are removed.
     (out, rec)
+}
+
+/// A file path `name` in a fresh temp directory; the directory and what is
+/// in it are removed when this is dropped (tests leave nothing in `/tmp`).
+pub struct TempPath {
+    _dir: tempfile::TempDir,
+    path: std::path::PathBuf,
+}
+
+impl TempPath {
+    pub fn new(name: &str) -> Self {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let path = dir.path().join(name);
+        Self { _dir: dir, path }
+    }
+}
+
+impl std::ops::Deref for TempPath {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.path
+    }
+}
+
+impl AsRef<std::path::Path> for TempPath {
+    fn as_ref(&self) -> &std::path::Path {
+        &self.path
+    }
 }

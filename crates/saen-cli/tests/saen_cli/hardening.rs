@@ -67,6 +67,19 @@ fn issue_15_reading_dev_zero_stops_at_the_size_limit() {
         "larger than the limit of 16777216 bytes",
     );
     fails_with(&saen(&["run", "/dev/zero"]), "larger than the limit");
+    fails_with(
+        &saen(&["solve", "left-hand-arm", "--request", "/dev/zero"]),
+        "larger than the limit",
+    );
+    fails_with(
+        &saen(&["touch", "right-hand", "--frame", "/dev/zero"]),
+        "larger than the limit",
+    );
+    // A record is refused by its first bytes, not after reading 4 GiB of it.
+    fails_with(
+        &saen(&["plot", "/dev/zero", "--out", "/dev/null"]),
+        "no MCAP magic at the start",
+    );
 }
 
 #[test]
@@ -251,4 +264,100 @@ fn issue_15_plot_of_a_record_with_a_corrupt_chunk_says_so() {
         out.stdout,
         out.stderr
     );
+}
+
+/// `(offset, opcode)` of each top-level record of an MCAP file, in order.
+fn records(bytes: &[u8]) -> Vec<(usize, u8)> {
+    let mut out = Vec::new();
+    let mut at = 8;
+    while at + 9 <= bytes.len() {
+        let len = u64::from_le_bytes(bytes[at + 1..at + 9].try_into().unwrap()) as usize;
+        out.push((at, bytes[at]));
+        at = at.saturating_add(9).saturating_add(len);
+    }
+    out
+}
+
+#[test]
+fn issue_15_plot_of_a_record_with_a_corrupt_length_is_an_error_not_a_panic_or_an_abort() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("run.mcap");
+    let task = format!("{ROOT}/examples/tasks/press.toml");
+    let run = saen(&[
+        "run",
+        &task,
+        "--quiet",
+        "--until",
+        "0.5",
+        "--record",
+        rec.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let good = std::fs::read(&rec).unwrap();
+    let recs = records(&good);
+    let (header, _) = recs[0];
+    let (chunk, _) = *recs.iter().find(|r| r.1 == 0x06).unwrap();
+    // The header's length (it panicked inside the mcap reader), a chunk's
+    // length and its uncompressed size (it reserved exabytes and aborted).
+    let cases = [
+        (header + 1, 0u64),
+        (header + 1, 3),
+        (header + 1, u64::MAX),
+        (chunk + 1, 1 << 62),
+        (chunk + 9 + 16, 8_000_000_000_000_000_000),
+    ];
+    for (i, (at, value)) in cases.into_iter().enumerate() {
+        let mut bytes = good.clone();
+        bytes[at..at + 8].copy_from_slice(&value.to_le_bytes());
+        let bad = dir.path().join(format!("bad{i}.mcap"));
+        std::fs::write(&bad, &bytes).unwrap();
+        let out = saen(&[
+            "plot",
+            bad.to_str().unwrap(),
+            "--out",
+            dir.path().join(format!("p{i}")).to_str().unwrap(),
+        ]);
+        assert!(
+            (out.code == 0 || out.code == 1)
+                && !out.stderr.contains("panicked")
+                && out.stderr.contains(&format!("bad{i}.mcap")),
+            "case {i} ({value} at byte {at}): exit {}\n{}",
+            out.code,
+            out.stderr
+        );
+    }
+}
+
+#[test]
+fn issue_15_solve_with_weights_of_1e308_is_an_error_not_e_inf_rank_0() {
+    let dir = tempfile::tempdir().unwrap();
+    let req = std::fs::read_to_string(format!(
+        "{ROOT}/crates/saen-cli/tests/data/solve-pinch.json"
+    ))
+    .unwrap()
+    .replace(
+        "\"weight\": [1, 1, 1, 0, 0, 0]",
+        "\"weight\": [1e308, 1e308, 1e308, 0, 0, 0]",
+    );
+    let p = write(dir.path(), "req.json", &req);
+    let out = saen(&["solve", "left-hand-arm", "--request", p.to_str().unwrap()]);
+    assert_eq!(out.code, 1, "{}{}", out.stdout, out.stderr);
+    assert!(!out.stdout.contains("inf"), "{}", out.stdout);
+    assert!(out.stderr.contains("weight"), "{}", out.stderr);
+}
+
+#[test]
+fn issue_15_a_metric_whose_bodies_are_not_present_has_no_value_not_nan() {
+    // At 0.1 s the operator has not put the chopsticks in the hand yet.
+    let (out, rec) = crate::common::run_recorded("tasks/chopsticks.toml", "0.1", "early.mcap");
+    assert!(
+        out.stdout
+            .contains("tip_gap_m: no value (its bodies are not present)"),
+        "{}",
+        out.stdout
+    );
+    assert!(!out.stdout.contains("NaN"), "{}", out.stdout);
+    // The record agrees: `null` there, read back as no number.
+    let last = rec.metrics.iter().rfind(|m| m.name == "tip_gap_m").unwrap();
+    assert!(last.value.is_nan(), "{}", last.value);
 }

@@ -67,10 +67,8 @@ fn finish(mut child: Child) -> String {
     }
 }
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join("saen-cli-live");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+fn tmp(name: &str) -> crate::common::TempPath {
+    crate::common::TempPath::new(name)
 }
 
 #[test]

@@ -15,6 +15,7 @@ mod live;
 mod model;
 mod plot;
 mod run;
+mod scaling;
 mod scissors;
 mod skin;
 mod solve;

@@ -39,9 +39,8 @@ fn left_hand_arm_json_summary() {
 
 #[test]
 fn bare_urdf_path_loads_without_locations() {
-    let dir = std::env::temp_dir().join("saen-cli-bare");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("two.urdf");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("two.urdf");
     std::fs::write(
         &path,
         r#"<robot name="two"><link name="a"/><link name="b"/>
@@ -55,9 +54,8 @@ fn bare_urdf_path_loads_without_locations() {
 
 #[test]
 fn bad_urdf_is_refused_with_lines() {
-    let dir = std::env::temp_dir().join("saen-cli-bad");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("bad.urdf");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.urdf");
     std::fs::write(
         &path,
         "<robot name=\"bad\">\n<link name=\"a\"/>\n<joint name=\"j\" type=\"revolute\">\n<parent link=\"a\"/><child link=\"b\"/>\n<axis xyz=\"0 0 0\"/><limit lower=\"1\" upper=\"0\" effort=\"1\" velocity=\"1\"/>\n</joint>\n</robot>\n",

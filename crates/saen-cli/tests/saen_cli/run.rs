@@ -9,10 +9,8 @@ use crate::common::saen;
 
 const TASK: &str = "crates/saen-task/tests/data/all_events.toml";
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join("saen-cli-run");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+fn tmp(name: &str) -> crate::common::TempPath {
+    crate::common::TempPath::new(name)
 }
 
 #[test]

@@ -64,8 +64,7 @@ fn pinch_request_json() {
 
 #[test]
 fn request_errors_are_clear() {
-    let dir = std::env::temp_dir().join(format!("saen-solve-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = tempfile::tempdir().unwrap();
     let cases = [
         (
             r#"{"q": [0, 0], "points": []}"#,
@@ -79,7 +78,7 @@ fn request_errors_are_clear() {
         (r#"{"q": [], "pionts": []}"#, "unknown field `pionts`"),
     ];
     for (i, (text, msg)) in cases.iter().enumerate() {
-        let path = dir.join(format!("bad{i}.json"));
+        let path = dir.path().join(format!("bad{i}.json"));
         std::fs::write(&path, text).unwrap();
         let (ok, _, err) = saen(&[
             "solve",

@@ -7,10 +7,8 @@ use crate::common::saen;
 
 const TASK: &str = "tasks/chopsticks.toml";
 
-fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join("saen-cli-sweep");
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir.join(name)
+fn temp(name: &str) -> crate::common::TempPath {
+    crate::common::TempPath::new(name)
 }
 
 /// The recorded value of outcome `label` (`outcome/<label>`) and its verdict.

@@ -17,10 +17,9 @@ fn issue_4_model_right_hand_reports_at_least_500_taxels_with_fig_2_coverage() {
 
 #[test]
 fn touch_press_reads_back_and_round_trips_through_a_frame_file() {
-    let dir = std::env::temp_dir().join(format!("saen-cli-touch-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let frame = dir.join("frame.json");
-    let svg = dir.join("heat.svg");
+    let dir = tempfile::tempdir().unwrap();
+    let frame = dir.path().join("frame.json");
+    let svg = dir.path().join("heat.svg");
     let v = json(&[
         "touch",
         "left-hand-arm",
@@ -49,18 +48,16 @@ fn touch_press_reads_back_and_round_trips_through_a_frame_file() {
     let (ok, err) = (out.code == 0, out.stderr);
     assert!(!ok);
     assert!(err.contains("taxels"), "{err}");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn touch_png_is_written() {
-    let path = std::env::temp_dir().join(format!("saen-cli-touch-{}.png", std::process::id()));
+    let path = crate::common::TempPath::new("touch.png");
     let out = saen(&["touch", "right-hand", "--out", path.to_str().unwrap()]);
     let (ok, err) = (out.code == 0, out.stderr);
     assert!(ok, "{err}");
     let bytes = std::fs::read(&path).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
-    std::fs::remove_file(&path).unwrap();
 }
 
 #[test]

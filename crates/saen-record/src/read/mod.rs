@@ -117,11 +117,25 @@ impl Record {
             path: path.to_path_buf(),
             source,
         };
-        // Read at most MAX_RECORD_BYTES + 1: an endless file (`/dev/zero`)
-        // stops there instead of filling memory.
+        // The magic first: a file that is no record (`/dev/zero`) is refused
+        // before anything else is read, not after the size limit's 4 GiB.
+        let mut file = std::fs::File::open(path).map_err(io)?;
         let mut bytes = Vec::new();
         std::io::Read::read_to_end(
-            &mut std::io::Read::take(std::fs::File::open(path).map_err(io)?, MAX_RECORD_BYTES + 1),
+            &mut std::io::Read::take(&mut file, mcap::MAGIC.len() as u64),
+            &mut bytes,
+        )
+        .map_err(io)?;
+        if !bytes.starts_with(mcap::MAGIC) {
+            return Err(RecordError::NotARecord {
+                path: path.to_path_buf(),
+                reason: "no MCAP magic at the start".to_string(),
+            });
+        }
+        // Then at most MAX_RECORD_BYTES + 1 in all: an endless file stops
+        // there instead of filling memory.
+        std::io::Read::read_to_end(
+            &mut std::io::Read::take(&mut file, MAX_RECORD_BYTES + 1 - bytes.len() as u64),
             &mut bytes,
         )
         .map_err(io)?;

@@ -8,6 +8,7 @@
 
 mod file;
 mod metrics;
+mod names;
 mod objects;
 mod operator;
 mod outcomes;

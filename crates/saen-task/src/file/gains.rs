@@ -49,7 +49,8 @@ fn gain_any_sign(v: &Value<'_>) -> Option<Gain> {
     v.f64().map(|k| Gain::Diagonal([k; 6]))
 }
 
-/// Weights: one number (all axes) or six, each ≥ 0.
+/// Weights: one number (all axes) or six, each from 0 to
+/// [`saen_control::MAX_WEIGHT`].
 pub(crate) fn weight(v: &Value<'_>) -> Option<[f64; 6]> {
     let w = if v.raw().as_array().is_some() {
         v.numbers::<6>()?
@@ -58,6 +59,13 @@ pub(crate) fn weight(v: &Value<'_>) -> Option<[f64; 6]> {
     };
     if w.iter().any(|x| *x < 0.0) {
         v.error(format!("`{}`: weights must be ≥ 0", v.path()));
+        return None;
+    }
+    if let Some(x) = w.iter().find(|x| **x > saen_control::MAX_WEIGHT) {
+        v.error(format!(
+            "`{}`: weight {x:e} is above the limit of 1e6 (weights are relative: scale them down)",
+            v.path()
+        ));
         return None;
     }
     Some(w)

@@ -2,7 +2,6 @@
 //! resolve robot, locations and States through the [`TaskBuilder`], then
 //! check the network. Every problem of every phase is reported together.
 
-use std::collections::HashMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -12,6 +11,7 @@ use saen_model::{ModelError, Robot};
 use super::check::check_network;
 use super::events::{EventIr, EventKindIr, read_event};
 use super::gains::gain;
+use super::index::StateIndex;
 use super::points::{AtIr, PointIr, read_point};
 use crate::event::PositionTarget;
 use crate::{
@@ -222,34 +222,13 @@ fn build_event(b: &mut TaskBuilder, k: &EventKindIr, diags: &Collector) -> Optio
     })
 }
 
-/// State names to their index, built once: a linear search per `to` made
-/// loading quadratic in the number of States (issue 15: 40,000 States took
-/// 5.8 s).
-pub(crate) struct StateIndex<'a> {
-    states: &'a [StateIr],
-    by_name: HashMap<&'a str, usize>,
-}
-
-impl<'a> StateIndex<'a> {
-    pub(crate) fn new(states: &'a [StateIr]) -> Self {
-        // Reversed, so that the first of two equal names wins.
-        let by_name = states
-            .iter()
-            .enumerate()
-            .rev()
-            .map(|(i, s)| (s.name.as_str(), i))
-            .collect();
-        Self { states, by_name }
-    }
-}
-
 fn state_ref(
     name: &str,
     span: &Range<usize>,
     index: &StateIndex<'_>,
     diags: &Collector,
 ) -> Option<StateId> {
-    if let Some(&i) = index.by_name.get(name) {
+    if let Some(i) = index.get(name) {
         return Some(StateId(i));
     }
     let mut d = Diagnostic::error(format!("unknown state `{name}`"), Some(span.clone()));

@@ -5,6 +5,7 @@
 mod check;
 mod events;
 mod gains;
+mod index;
 mod load;
 mod points;
 mod sanity;

@@ -137,12 +137,8 @@ fn unconditional(k: &EventKindIr) -> bool {
 pub(crate) fn check_zero_time_loops(task: &Task, states: &[StateIr], diags: &Collector) {
     let dt = task.settings.period;
     // A map, not a search per event: `saen check` stays linear in States.
-    let by_name: std::collections::HashMap<&str, usize> = states
-        .iter()
-        .enumerate()
-        .map(|(i, s)| (s.name.as_str(), i))
-        .collect();
-    let index = |name: &str| by_name.get(name).copied();
+    let by_name = super::index::StateIndex::new(states);
+    let index = |name: &str| by_name.get(name);
     // Edges that fire in the first cycle and need nothing but time.
     let mut next: Vec<Option<usize>> = vec![None; states.len()];
     for (i, ir) in states.iter().enumerate() {

@@ -1,91 +1,140 @@
-//! `saen check` on a scenario: the file itself (every problem at once), then
-//! what only the robot can tell (DOF names, locations, shapes: the simulator
-//! is built once and dropped), then — when a task names it — that the
-//! operator's `on_enter` States exist in the task.
+//! `saen check` on a scenario: the file itself and the names in it only the
+//! robot can tell (DOFs, locations, links) and — when a task names it — the
+//! operator's `on_enter` States, every problem at once with its
+//! `file:line:col`; then, when those pass, the simulator is built once and
+//! dropped (shapes, metrics, what only the world can tell).
 
 use std::path::Path;
 
+use saen_config::{Collector, Diagnostics, Source, TableReader, parse_document};
 use saen_model::Robot;
 use saen_sim::{Scenario, ScenarioError, Sim, SimConfig};
 use saen_task::Task;
 
 use super::Verdict;
 
+/// A scenario that could not be read at all (missing, unreadable, too big).
+pub struct Unreadable(pub String);
+
 /// A scenario file on its own, with the robot it names.
 pub fn check(path: &Path) -> Verdict {
-    let Some(s) = load(path) else {
-        return Verdict::Errors;
-    };
-    let robot = match robot_of(&s, path) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("error: {}: robot `{}`: {e}", path.display(), s.robot.name);
-            return Verdict::Errors;
+    match check_alone(path) {
+        Ok(v) => v,
+        Err(Unreadable(e)) => {
+            eprintln!("error: cannot read `{}`: {e}", path.display());
+            Verdict::Errors
+        }
+    }
+}
+
+/// A scenario file on its own; `Err` when it cannot be read.
+pub fn check_alone(path: &Path) -> Result<Verdict, Unreadable> {
+    check_with(path, None)
+}
+
+/// The scenario a task names, checked against the task (its robot and
+/// States); `Err` when the file cannot be read (the task's check says where
+/// it is named).
+pub fn check_for_task(path: &Path, task: &Task) -> Result<Verdict, Unreadable> {
+    let names: Vec<&str> = task.states.iter().map(|st| st.name.as_str()).collect();
+    check_with(path, Some((&task.robot, &names)))
+}
+
+/// Checks the file, against `task` (robot and States) when given, else
+/// against the robot the file names.
+fn check_with(path: &Path, task: Option<(&Robot, &[&str])>) -> Result<Verdict, Unreadable> {
+    let text = saen_config::read_text(path).map_err(|e| Unreadable(e.to_string()))?;
+    let source = Source::new(path.display().to_string(), text);
+    let parsed = Scenario::from_toml(&source);
+    let own;
+    let (robot, states) = match task {
+        Some((r, s)) => (Some(r), s),
+        None => {
+            own = robot_of(&robot_name(&source), path);
+            match &own {
+                Ok(r) => (Some(r), &[][..]),
+                Err(e) => {
+                    eprintln!(
+                        "error: {}: robot `{}`: {e}",
+                        path.display(),
+                        robot_name(&source)
+                    );
+                    (None, &[][..])
+                }
+            }
         }
     };
-    verdict(path, &s, &robot, &[])
-}
-
-/// The scenario a task names (or `--scenario`), checked against the task.
-pub fn check_for_task(path: &Path, task: &Task) -> Verdict {
-    let Some(s) = load(path) else {
-        return Verdict::Errors;
+    let mut errors = usize::from(robot.is_none());
+    let mut diags = Diagnostics {
+        source: source.clone(),
+        items: Vec::new(),
     };
-    let names: Vec<&str> = task.states.iter().map(|st| st.name.as_str()).collect();
-    verdict(path, &s, &task.robot, &names)
-}
-
-fn load(path: &Path) -> Option<Scenario> {
-    match Scenario::load(path) {
+    let scenario = match parsed {
         Ok(s) => Some(s),
         Err(ScenarioError::Config { diagnostics }) => {
-            eprintln!("{diagnostics}");
-            eprintln!("{}: {} error(s)", path.display(), diagnostics.error_count());
+            diags.items = diagnostics.items;
             None
         }
         Err(e) => {
             eprintln!("error: {}: {e}", path.display());
+            errors += 1;
             None
         }
+    };
+    if let Some(r) = robot {
+        diags
+            .items
+            .extend(Scenario::name_errors(&source, r, states).items);
     }
-}
-
-/// The scenario's robot: a file beside the scenario, else as `Robot::load`.
-fn robot_of(s: &Scenario, path: &Path) -> Result<Robot, saen_model::ModelError> {
-    let beside = path.parent().unwrap_or(Path::new(".")).join(&s.robot.name);
-    if beside.is_file() {
-        return Robot::from_path(&beside);
+    diags
+        .items
+        .sort_by_key(|d| d.span.as_ref().map_or(usize::MAX, |s| s.start));
+    if !diags.items.is_empty() {
+        eprintln!("{diags}");
     }
-    Robot::load(&s.robot.name)
-}
-
-/// Builds the simulator (what only the robot can check) and, when `states`
-/// is not empty, checks the operator's `on_enter` States against it.
-fn verdict(path: &Path, s: &Scenario, robot: &Robot, states: &[&str]) -> Verdict {
-    let mut errors = 0;
-    if let Err(e) = Sim::new(robot, s, SimConfig::default()) {
-        eprintln!("error: {}: {e}", path.display());
-        errors += 1;
-    }
-    if !states.is_empty() {
-        for u in s.unknown_states(states) {
-            eprintln!("error: {}: {u}", path.display());
+    errors += diags.error_count();
+    if let (Some(s), Some(r), 0) = (&scenario, robot, errors) {
+        // Only the world can tell the rest (shapes, metrics' bodies).
+        if let Err(e) = Sim::new(r, s, SimConfig::default()) {
+            eprintln!("error: {}: {e}", path.display());
             errors += 1;
         }
     }
-    if errors > 0 {
-        eprintln!("{}: {errors} error(s)", path.display());
-        return Verdict::Errors;
-    }
+    let (Some(s), Some(r), 0) = (scenario, robot, errors) else {
+        eprintln!("{}: {} error(s)", path.display(), errors.max(1));
+        return Ok(Verdict::Errors);
+    };
     outln!(
         "{}: ok — scenario `{}`: robot {}, {} environment bodies, {} objects, {} operator steps, {} metrics",
         path.display(),
         s.name,
-        robot.name(),
+        r.name(),
         s.environment.len(),
         s.objects.len(),
         s.operator.len(),
         s.metrics.len()
     );
-    Verdict::Ok
+    Ok(Verdict::Ok)
+}
+
+/// `[robot] name` of a scenario's text, read without the rest of the file
+/// (`right-hand` when absent, as [`Scenario::from_toml`] takes it).
+fn robot_name(source: &Source) -> String {
+    let scratch = Collector::new();
+    let doc = parse_document(source, &scratch);
+    let root = TableReader::root(&doc, &scratch);
+    root.get("robot")
+        .and_then(|v| v.table())
+        .and_then(|t| t.get("name"))
+        .and_then(|v| v.str().map(str::to_string))
+        .unwrap_or_else(|| saen_sim::scenario::RobotSetup::default().name)
+}
+
+/// The scenario's robot: a file beside the scenario, else as `Robot::load`.
+fn robot_of(name: &str, path: &Path) -> Result<Robot, saen_model::ModelError> {
+    let beside = path.parent().unwrap_or(Path::new(".")).join(name);
+    if beside.is_file() {
+        return Robot::from_path(&beside);
+    }
+    Robot::load(name)
 }

@@ -34,8 +34,11 @@ pub fn check(path: &Path) -> Verdict {
                 warnings.items.len()
             );
             out!("{}", bare_skin_listing(&t.robot));
-            match &t.scenario {
-                Some(s) => scenario::check_for_task(s, t),
+            match scenario_named(&loaded.source, path) {
+                Some(named) => match scenario::check_for_task(&named.path, t) {
+                    Ok(v) => v,
+                    Err(scenario::Unreadable(e)) => named.unreadable(&loaded.source, &e),
+                },
                 None => Verdict::Ok,
             }
         }
@@ -53,8 +56,10 @@ pub fn check(path: &Path) -> Verdict {
             );
             // Every problem at once across the files: the scenario the task
             // names is checked on its own even though the task failed.
-            if let Some(s) = scenario_named(&diagnostics.source, path) {
-                scenario::check(&s);
+            if let Some(named) = scenario_named(&diagnostics.source, path) {
+                if let Err(scenario::Unreadable(e)) = scenario::check_alone(&named.path) {
+                    named.unreadable(&diagnostics.source, &e);
+                }
             }
             Verdict::Errors
         }
@@ -65,15 +70,47 @@ pub fn check(path: &Path) -> Verdict {
     }
 }
 
+/// The scenario a task's text names: where it is named, and its path.
+struct Named {
+    name: String,
+    span: std::ops::Range<usize>,
+    path: PathBuf,
+}
+
+impl Named {
+    /// Reports, at the task's `scenario = …`, that the file cannot be read.
+    fn unreadable(&self, task: &Source, why: &str) -> Verdict {
+        let d = saen_config::Diagnostic::error(
+            format!(
+                "scenario `{}` cannot be read ({}): {why}",
+                self.name,
+                self.path.display()
+            ),
+            Some(self.span.clone()),
+        );
+        let diags = saen_config::Diagnostics {
+            source: task.clone(),
+            items: vec![d],
+        };
+        eprintln!("{diags}");
+        Verdict::Errors
+    }
+}
+
 /// The scenario file a task's text names (`scenario = "…"`, relative to the
 /// task), read without the rest of the task.
-fn scenario_named(source: &Source, task: &Path) -> Option<PathBuf> {
+fn scenario_named(source: &Source, task: &Path) -> Option<Named> {
     let diags = Collector::new();
     let doc = parse_document(source, &diags);
     let root = TableReader::root(&doc, &diags);
-    let name = root.get("scenario")?.str()?.to_string();
-    let path = task.parent().unwrap_or(Path::new(".")).join(name);
-    path.is_file().then_some(path)
+    let v = root.get("scenario")?;
+    let name = v.str()?.to_string();
+    let path = task.parent().unwrap_or(Path::new(".")).join(&name);
+    Some(Named {
+        name,
+        span: v.span(),
+        path,
+    })
 }
 
 /// Where the task's robot has no taxels: contacts there are not sensed, and

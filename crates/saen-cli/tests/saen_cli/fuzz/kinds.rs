@@ -2,7 +2,7 @@
 //! what saen then does with it (a task's first cycles on the ideal plant, a
 //! scenario's world stepped, a request solved, a URDF's kinematics and
 //! simulated world, a hand's and a touch setting's readouts, a hardware
-//! file's servo conversions). Nothing may panic and nothing a run produces
+//! file's servo conversions and a few cycles on an emulated bus). Nothing may panic and nothing a run produces
 //! may be non-finite.
 
 use std::path::Path;
@@ -290,5 +290,102 @@ pub fn hardware(text: &str) -> Result<Outcome, String> {
             finite(&[back, v]).map_err(|e| format!("servo {}: {e}", s.id))?;
         }
     }
+    on_emulated_bus(hw)
+}
+
+/// Cycles of [`on_emulated_bus`]: enough for the read, goal and watchdog
+/// paths, few enough that a CI case stays near 50 ms.
+const BUS_CYCLES: usize = 3;
+
+/// Opens the plant of an accepted hardware file on an emulated bus of its
+/// servos (a pseudo-terminal served in a thread) and runs a few cycles:
+/// every DOF read, a goal a little off the present pose sent. What the
+/// plant reads must be finite; the bus may stop the run with a clear error
+/// (a watchdog trip), never a panic.
+#[cfg(unix)]
+fn on_emulated_bus(mut hw: HardwareConfig) -> Result<Outcome, String> {
+    use saen_dynamixel::DynamixelPlant;
+    use saen_dynamixel::emulator::{Emulator, Faults, LinkedPty};
+    use saen_task::plant::Plant;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    // The exit hold is a wait, not a path to fuzz; a skin would bind a UDP port.
+    hw.exit.hold = std::time::Duration::ZERO;
+    hw.skin = None;
+    // A reply deadline judges the machine's load, not the file (the load
+    // checks its range): at least the 50 ms a loaded CI machine needs.
+    hw.watchdog.reply_timeout = hw
+        .watchdog
+        .reply_timeout
+        .max(std::time::Duration::from_millis(50));
+    let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
+    let link = dir.path().join("bus");
+    let mut emulator = Emulator::new(&hw, Faults::default()).map_err(|e| e.to_string())?;
+    let mut pty = LinkedPty::open(&link).map_err(|e| e.to_string())?;
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = Arc::clone(&stop);
+    let server = std::thread::spawn(move || {
+        let served = emulator.serve_on(&mut pty, &|| flag.load(Ordering::SeqCst));
+        served.map(|_| ()).map_err(|e| e.to_string())
+    });
+    let run = || -> Result<Option<String>, String> {
+        let mut plant = match DynamixelPlant::open(hw.clone(), Some(&link)) {
+            Ok(p) => p,
+            Err(e) => return Ok(Some(e.to_string())),
+        };
+        let n = hw.servos.len();
+        let (mut q, mut qd) = (vec![0.0; n], vec![0.0; n]);
+        for cycle in 0..BUS_CYCLES {
+            if let Err(e) = plant.read(&mut q, &mut qd) {
+                return Ok(Some(e.to_string()));
+            }
+            finite(&q).map_err(|e| format!("cycle {cycle}: q {e}"))?;
+            finite(&qd).map_err(|e| format!("cycle {cycle}: qdot {e}"))?;
+            if cycle == 0 {
+                starts_where_the_servos_are(&hw, &q)?;
+            }
+            let goal: Vec<f64> = q.iter().map(|x| x + 0.001).collect();
+            if let Err(e) = plant.command(&goal).and_then(|()| plant.advance(0.005)) {
+                return Ok(Some(e.to_string()));
+            }
+        }
+        let _ = plant.close();
+        Ok(None)
+    };
+    let result = run();
+    stop.store(true, Ordering::SeqCst);
+    let served = server
+        .join()
+        .map_err(|_| "the emulator panicked".to_string())?;
+    served.map_err(|e| format!("emulator: {e}"))?;
+    Ok(match result? {
+        Some(e) => Outcome::RunError(e),
+        None => Outcome::Ran,
+    })
+}
+
+/// The emulator puts every servo at the raw position of its DOF's neutral
+/// posture through the file's conversion; the plant's first read must give
+/// that posture back through the inverse (within two raw steps).
+#[cfg(unix)]
+fn starts_where_the_servos_are(hw: &HardwareConfig, q: &[f64]) -> Result<(), String> {
+    let q0 = hw.robot.model.neutral_dofs();
+    let limits = hw.robot.model.dof_limits();
+    for s in &hw.servos {
+        let expected = limits[s.dof].clamp(q0[s.dof]);
+        let step = 2.0 * std::f64::consts::TAU / 4096.0 / s.gear_ratio.abs();
+        if (q[s.dof] - expected).abs() > step {
+            return Err(format!(
+                "servo {} (DOF {}): reads {} at the start, its neutral posture is {expected}",
+                s.id, s.dof_name, q[s.dof]
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(not(unix))]
+fn on_emulated_bus(_hw: HardwareConfig) -> Result<Outcome, String> {
     Ok(Outcome::Ran)
 }

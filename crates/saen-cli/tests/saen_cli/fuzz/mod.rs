@@ -19,6 +19,7 @@ use std::cell::RefCell;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use proptest::strategy::{BoxedStrategy, Strategy};
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 
 use kinds::Outcome;
@@ -91,6 +92,17 @@ fn campaign(
     n: u32,
     check: impl Fn(usize, &str) -> Result<Outcome, String>,
 ) {
+    campaign_with(kind, bases, n, mutate::plan().boxed(), check);
+}
+
+/// [`campaign`] with mutation plans drawn from `plans`.
+fn campaign_with(
+    kind: &str,
+    bases: Vec<Base>,
+    n: u32,
+    plans: BoxedStrategy<mutate::Plan>,
+    check: impl Fn(usize, &str) -> Result<Outcome, String>,
+) {
     let counts = RefCell::new(Counts::default());
     let config = Config {
         cases: cases(n),
@@ -99,7 +111,7 @@ fn campaign(
         ..Config::default()
     };
     let mut runner = TestRunner::new_with_rng(config, rng());
-    let strategy = (0..bases.len(), mutate::plan());
+    let strategy = (0..bases.len(), plans);
     let started = Instant::now();
     let result = runner.run(&strategy, |(b, plan)| {
         let text = bases[b].input(&plan);
@@ -216,15 +228,25 @@ fn issue_15_fuzz_hand_descriptions() {
         "models/right-hand.hand.toml",
         "models/left-hand-arm.hand.toml",
     ]);
-    campaign("hand", bases, 150, kinds::hand);
+    // Mostly in-range edits: one wild edit nearly always breaks a hand.
+    campaign_with(
+        "hand",
+        bases,
+        150,
+        mutate::gentle_plan().boxed(),
+        kinds::hand,
+    );
 }
 
 #[test]
 fn issue_15_fuzz_hardware_files() {
-    campaign(
+    // Mostly in-range edits (every key of the file is checked against the
+    // robot: wild ones were all refused), so that the plant runs.
+    campaign_with(
         "hardware",
         toml(&["hardware/right-hand.toml"]),
         150,
+        mutate::gentle_plan().boxed(),
         |_, t| kinds::hardware(t),
     );
 }

@@ -2,7 +2,7 @@
 //! (drop, duplicate or rename a key, swap a value's type, an extreme or
 //! non-finite number, deep nesting, a huge array, a value copied from
 //! elsewhere) and at most one text edit (a cut, a random byte, junk
-//! inserted). URDF text is edited by attribute and element instead of as a
+//! inserted); a [`gentle_plan`] mostly edits values within their range. URDF text is edited by attribute and element instead of as a
 //! tree. Proptest shrinks a failing plan to the fewest edits.
 
 use proptest::prelude::*;
@@ -95,6 +95,56 @@ pub fn plan() -> impl Strategy<Value = Plan> {
     (prop::collection::vec(tree_op(), 1..4), text_op()).prop_map(|(ops, text)| Plan { ops, text })
 }
 
+/// In-range edits (kinds 9 and up in [`apply`]): a number nudged (×0.5,
+/// ×0.9, ×1.1, ×2, a sign flipped, an integer ±1), a bool flipped, two
+/// siblings reordered, two values of one type swapped (two servos' ids).
+/// Strict files (a hardware file, a hand description) refuse nearly every
+/// [`plan`]; these are mostly accepted, so that what runs on an accepted
+/// file is fuzzed too.
+fn gentle_op() -> impl Strategy<Value = TreeOp> {
+    (9u8..13, any::<Index>(), any::<Index>(), any::<u8>()).prop_map(|(kind, at, other, pick)| {
+        TreeOp {
+            kind,
+            at,
+            other,
+            pick,
+        }
+    })
+}
+
+/// Mostly in-range plans ([`gentle_op`], three in four), else a [`plan`].
+pub fn gentle_plan() -> impl Strategy<Value = Plan> {
+    prop_oneof![
+        3 => prop::collection::vec(gentle_op(), 1..4).prop_map(|ops| Plan {
+            ops,
+            text: TextOp::Keep,
+        }),
+        1 => plan(),
+    ]
+}
+
+/// A number nudged within its range, or a bool flipped.
+fn nudged(v: &Tree, pick: u8) -> Tree {
+    const FACTORS: [f64; 5] = [0.5, 0.9, 1.1, 2.0, -1.0];
+    match v {
+        Tree::Float(x) => Tree::Float(x * FACTORS[pick as usize % FACTORS.len()]),
+        Tree::Int(i) => Tree::Int(match pick % 5 {
+            0 => i.saturating_add(1),
+            1 => i.saturating_sub(1),
+            2 => i.saturating_mul(2),
+            3 => i / 2,
+            _ => i.saturating_neg(),
+        }),
+        Tree::Bool(b) => Tree::Bool(!b),
+        other => other.clone(),
+    }
+}
+
+fn same_type(a: &Tree, b: &Tree) -> bool {
+    std::mem::discriminant(a) == std::mem::discriminant(b)
+        && !matches!(a, Tree::Table(_) | Tree::Array(_))
+}
+
 fn renamed(k: &str, pick: u8) -> String {
     match pick % 5 {
         0 => format!("{k}s"),
@@ -156,6 +206,17 @@ fn apply(doc: &mut Tree, op: &TreeOp) {
     let at = 1 + op.at.index(n - 1);
     let other = doc.node(op.other.index(n)).cloned();
     let pick = op.pick;
+    if op.kind == 12 {
+        // Two scalars of one type swap values (two servos' ids).
+        let o = 1 + op.other.index(n - 1);
+        if let (Some(a), Some(b)) = (doc.node(at).cloned(), doc.node(o).cloned())
+            && same_type(&a, &b)
+        {
+            doc.with_parent(at, &mut |p, k| *p.child_mut(k) = b.clone());
+            doc.with_parent(o, &mut |p, k| *p.child_mut(k) = a.clone());
+        }
+        return;
+    }
     doc.with_parent(at, &mut |parent, k| match op.kind {
         0 => match parent {
             Tree::Table(t) => {
@@ -206,6 +267,18 @@ fn apply(doc: &mut Tree, op: &TreeOp) {
             }
             _ => {}
         },
+        9 | 10 => {
+            let c = parent.child_mut(k);
+            *c = nudged(c, pick);
+        }
+        11 => {
+            // Reorder: the node and its next sibling swap places.
+            match parent {
+                Tree::Table(t) if k + 1 < t.len() => t.swap(k, k + 1),
+                Tree::Array(a) if k + 1 < a.len() => a.swap(k, k + 1),
+                _ => {}
+            }
+        }
         _ => {
             if let Some(o) = &other {
                 *parent.child_mut(k) = o.clone();
