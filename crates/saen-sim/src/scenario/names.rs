@@ -5,6 +5,8 @@
 //! at the first and cannot say where it is; `saen check` runs this first, so
 //! that every unknown name of a file is reported at once, where it is written.
 
+use std::ops::Range;
+
 use saen_config::{Collector, Diagnostic, Diagnostics, Source, TableReader, Value, parse_document};
 use saen_model::Robot;
 
@@ -19,13 +21,20 @@ struct Kind<'r> {
 impl Kind<'_> {
     /// Records an error at `v` when it names none of the candidates.
     fn check(&self, v: &Value<'_>, out: &Collector) {
-        let Some(name) = v.str() else { return };
+        if let Some(name) = v.str() {
+            self.check_name(name, v.path(), v.span(), out);
+        }
+    }
+
+    /// Records an error at `span` when `name` (at `path`) is none of the
+    /// candidates.
+    fn check_name(&self, name: &str, path: &str, span: Range<usize>, out: &Collector) {
         if self.known.contains(&name) {
             return;
         }
         let mut d = Diagnostic::error(
-            format!("`{}`: unknown {} `{name}`", v.path(), self.what),
-            Some(v.span()),
+            format!("`{path}`: unknown {} `{name}`", self.what),
+            Some(span),
         );
         if let Some(s) = saen_config::did_you_mean(name, self.known.iter().copied()) {
             d = d.with_help(format!("did you mean `{s}`?"));
@@ -71,16 +80,7 @@ impl Scenario {
             .and_then(|v| v.table())
         {
             for (name, span, _) in initial.entries() {
-                if !dof.known.contains(&name) {
-                    let mut d = Diagnostic::error(
-                        format!("`robot.initial`: unknown DOF `{name}`"),
-                        Some(span),
-                    );
-                    if let Some(s) = saen_config::did_you_mean(name, dof.known.iter().copied()) {
-                        d = d.with_help(format!("did you mean `{s}`?"));
-                    }
-                    out.push(d);
-                }
+                dof.check_name(name, "robot.initial", span, &out);
             }
         }
         for o in root.tables("objects") {

@@ -86,10 +86,7 @@ pub(crate) mod tests {
         // Every `to` and the start are looked up here (at least one
         // comparison each), and a map makes about one per lookup: a search
         // per event would make about n²/2 = 2,000,000.
-        assert!(
-            made >= n + 1,
-            "{made} comparisons: the lookups bypass the index"
-        );
+        assert!(made > n, "{made} comparisons: the lookups bypass the index");
         assert!(made <= 4 * (n + 1), "{made} comparisons for {n} States");
     }
 }

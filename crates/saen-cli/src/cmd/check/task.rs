@@ -56,10 +56,10 @@ pub fn check(path: &Path) -> Verdict {
             );
             // Every problem at once across the files: the scenario the task
             // names is checked on its own even though the task failed.
-            if let Some(named) = scenario_named(&diagnostics.source, path) {
-                if let Err(scenario::Unreadable(e)) = scenario::check_alone(&named.path) {
-                    named.unreadable(&diagnostics.source, &e);
-                }
+            if let Some(named) = scenario_named(&diagnostics.source, path)
+                && let Err(scenario::Unreadable(e)) = scenario::check_alone(&named.path)
+            {
+                named.unreadable(&diagnostics.source, &e);
             }
             Verdict::Errors
         }
