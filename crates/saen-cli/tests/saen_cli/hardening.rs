@@ -361,3 +361,67 @@ fn issue_15_a_metric_whose_bodies_are_not_present_has_no_value_not_nan() {
     let last = rec.metrics.iter().rfind(|m| m.name == "tip_gap_m").unwrap();
     assert!(last.value.is_nan(), "{}", last.value);
 }
+
+#[test]
+fn issue_15_plot_of_a_record_whose_messages_do_not_decode_says_so() {
+    // A record whose metric messages are an E-like value given as a string
+    // and an empty payload: the plots would be empty, without a word.
+    let dir = tempfile::tempdir().unwrap();
+    let real = dir.path().join("real.mcap");
+    let task = format!("{ROOT}/examples/tasks/press.toml");
+    let run = saen(&[
+        "run",
+        &task,
+        "--quiet",
+        "--until",
+        "0.1",
+        "--record",
+        real.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let rec = dir.path().join("strings.mcap");
+    let mut w = mcap::Writer::new(std::fs::File::create(&rec).unwrap()).unwrap();
+    // The real run's metadata (its header, robot, end), none of its messages.
+    let bytes = std::fs::read(&real).unwrap();
+    for r in mcap::read::LinearReader::new(&bytes).unwrap() {
+        if let mcap::records::Record::Metadata(m) = r.unwrap() {
+            w.write_metadata(&m).unwrap();
+        }
+    }
+    let schema = w.add_schema("saen.Metric", "jsonschema", b"{}").unwrap();
+    let channel = w
+        .add_channel(
+            schema,
+            saen_record::schema::METRICS,
+            "json",
+            &Default::default(),
+        )
+        .unwrap();
+    for (i, payload) in [&br#"{"t": 0.0, "name": "E", "value": "1e-3"}"#[..], b""]
+        .into_iter()
+        .enumerate()
+    {
+        let header = mcap::records::MessageHeader {
+            channel_id: channel,
+            sequence: i as u32,
+            log_time: i as u64,
+            publish_time: i as u64,
+        };
+        w.write_to_known_channel(&header, payload).unwrap();
+    }
+    w.finish().unwrap();
+    drop(w);
+    let out = saen(&[
+        "plot",
+        rec.to_str().unwrap(),
+        "--out",
+        dir.path().join("p").to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 1, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stderr
+            .contains("2 message(s) did not decode (wrong types or empty payloads)"),
+        "{}",
+        out.stderr
+    );
+}
