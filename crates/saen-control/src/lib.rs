@@ -23,7 +23,9 @@
 //! Below the solve sit the [`joint`] controllers that turn `θ̇_r` into what
 //! actuators take: a PI velocity loop producing effort (the seed's arm) or a
 //! servo integrator producing position commands (its RC servos).
-//! [`request`] reads the one-shot analysis requests of `saen solve`.
+//!
+//! `saen solve`'s requests are read in saen-task (`saen_task::request`), by the same
+//! control-point reader as task files; this crate only solves them.
 //!
 //! What this crate is not: it knows nothing of touch sensing (a
 //! [`ForceReadout`] hands it measured forces), of tasks and events (the SAEN
@@ -44,11 +46,12 @@ pub mod lsq;
 mod point;
 pub mod reference;
 mod report;
-pub mod request;
 pub mod rotation;
 pub mod stability;
 #[cfg(feature = "stages")]
 pub mod stages;
+#[cfg(feature = "test-support")]
+pub mod test_support;
 pub mod workload;
 
 pub use config::ControlConfig;

@@ -2,7 +2,7 @@
 //! the same fields (and numbers) as `saen solve --json`.
 
 use pyo3::prelude::*;
-use saen_control::request::{Request, solve};
+use saen_task::request::{Request, solve};
 
 use crate::error::saen_err;
 use crate::model::Model;

@@ -28,6 +28,8 @@ pub mod file;
 pub mod graph;
 mod location;
 pub mod plant;
+pub mod point_reader;
+pub mod request;
 pub mod runner;
 mod state;
 mod task;

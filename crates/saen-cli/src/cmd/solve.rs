@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use miette::{IntoDiagnostic, Result, miette};
-use saen_control::request::{Request, Solved, solve};
+use saen_task::request::{Request, Solved, solve};
 
 use crate::args::SolveArgs;
 use crate::parse;

@@ -9,4 +9,3 @@ mod joint;
 mod limits;
 mod lsq;
 mod plant;
-mod request;

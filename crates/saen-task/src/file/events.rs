@@ -79,7 +79,7 @@ fn between(t: &TableReader<'_>) -> Option<(AtIr, AtIr)> {
     let name = |i: usize| {
         items[i].str().map(|s| AtIr::Location {
             name: s.to_string(),
-            span: items[i].span(),
+            span: Some(items[i].span()),
         })
     };
     let (a, b) = (name(0), name(1));

@@ -11,9 +11,9 @@ use saen_model::{ModelError, Robot};
 
 use super::check::check_network;
 use super::events::{EventIr, EventKindIr, read_event};
-use super::gains::gain;
 use super::points::{AtIr, PointIr, read_point};
 use crate::event::PositionTarget;
+use crate::point_reader::gain;
 use crate::{
     All, DistanceWatch, Event, ForceBelow, Held, LocationIx, ReachedToForce, ReachedToPosition,
     Signal, StateId, Task, TaskBuilder, TaskError, TaskSettings, TimeUp, WatchIntegratedError,
@@ -150,9 +150,9 @@ fn read_states(root: &TableReader<'_>) -> Vec<StateIr> {
 
 /// Resolves where-on-the-hand, recording an error at its span.
 fn resolve_at(b: &mut TaskBuilder, at: &AtIr, diags: &Collector) -> Option<LocationIx> {
-    let (r, span) = match at {
-        AtIr::Location { name, span } => (b.location(name), span),
-        AtIr::Link { link, point, span } => (b.link_point(link, *point), span),
+    let r = match at {
+        AtIr::Location { name, .. } => b.location(name),
+        AtIr::Link { link, point, .. } => b.link_point(link, *point),
     };
     r.map_err(|e| {
         let (msg, hint) = match &e {
@@ -162,7 +162,7 @@ fn resolve_at(b: &mut TaskBuilder, at: &AtIr, diags: &Collector) -> Option<Locat
             ),
             _ => (e.to_string(), None),
         };
-        let mut d = Diagnostic::error(msg, Some(span.clone()));
+        let mut d = Diagnostic::error(msg, Some(at.span()));
         if let Some(h) = hint {
             d = d.with_help(h);
         }

@@ -4,7 +4,6 @@
 
 mod check;
 mod events;
-mod gains;
 mod load;
 mod points;
 mod sanity;

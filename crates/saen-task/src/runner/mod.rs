@@ -7,7 +7,7 @@
 //! controllers → command → let one period pass.
 
 mod cycle;
-mod point;
+pub(crate) mod point;
 mod sense;
 mod setup;
 mod trace;

@@ -5,4 +5,5 @@ mod builder;
 mod common;
 mod events;
 mod file;
+mod request;
 mod runner;

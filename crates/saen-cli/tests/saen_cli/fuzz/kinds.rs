@@ -9,12 +9,12 @@ use std::path::Path;
 use std::sync::{Arc, OnceLock};
 
 use saen_config::Source;
-use saen_control::request::{Request, solve};
 use saen_dynamixel::HardwareConfig;
 use saen_model::{BodyPoint, HandDescription, Kinematics, Model, Robot};
 use saen_sim::{Scenario, Sim, SimConfig};
 use saen_task::file::load_task_str;
 use saen_task::plant::IdealPlant;
+use saen_task::request::{Request, solve};
 use saen_task::runner::{Runner, RunnerOptions};
 use saen_touch::{
     ContactLoad, ReadoutConfig, SensorConfig, SimulatedSensor, TouchConfig, TouchReadouts,

@@ -3,11 +3,12 @@
 
 use nalgebra::DVector;
 use proptest::prelude::*;
-use saen_control::request::{Request, RequestError, solve};
+use saen_task::request::{Request, RequestError, solve};
 use serde_json::json;
 
-use crate::common::{
-    Rng, condition, dense_system, random_velocity_problem, rel_err, robot, svd_solve,
+use saen_control::test_support::{
+    Rng, VelocityProblem, condition, dense_system, random_velocity_problem, rel_err, robot,
+    svd_solve,
 };
 
 fn parse(v: serde_json::Value) -> Request {
@@ -60,7 +61,7 @@ fn bad_points_are_explained() {
         (json!({"at": "index.tip"}), "give exactly one of"),
         (
             json!({"at": "index.tip", "velocity": [0,0,0,0,0,0], "force": {"to": 1}}),
-            "(got 2)",
+            "mixes position, velocity and force keys",
         ),
         (
             json!({"at": "index.tip", "force": {"to": 1}}),
@@ -114,7 +115,7 @@ fn force_and_position_requests_solve() {
     assert!(s.conflict.is_none());
 }
 
-fn to_json(p: &crate::common::VelocityProblem, r: &saen_model::Robot) -> serde_json::Value {
+fn to_json(p: &VelocityProblem, r: &saen_model::Robot) -> serde_json::Value {
     let points: Vec<_> = p
         .points
         .iter()
@@ -153,5 +154,52 @@ proptest! {
         let kappa = condition(&a, saen_control::Solver::DEFAULT_RANK_TOLERANCE);
         let err = rel_err(&DVector::from_column_slice(&s.qdot), &x_ref, 1e-12);
         prop_assert!(err < 1e-9 + 1e-14 * kappa, "err {:e} kappa {:e}", err, kappa);
+    }
+}
+
+/// The same bad point in a task file and in a request: the one control-point reader
+/// gives the same message, at file:line:col in the file and at the JSON path in the request.
+#[test]
+fn issue_11_task_files_and_requests_share_one_point_reader() {
+    let cases = [
+        (
+            "rotation = [[1, 0, 0], [0, 1, 0], [0, 0, -1]]",
+            json!({"at": "index.tip", "position": {"to": [0.3, 0.1, 0.9],
+                "rotation": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}}),
+            "position.rotation",
+            " is not a rotation matrix (orthonormal rows within 1e-6, determinant +1)",
+        ),
+        (
+            "weight = [1, 1, 1, -1, 0, 0]",
+            json!({"at": "index.tip", "position": {"to": [0.3, 0.1, 0.9]},
+                "weight": [1, 1, 1, -1, 0, 0]}),
+            "weight",
+            ": weights must be ≥ 0",
+        ),
+        (
+            "kp = [1, 1, -1, 1, 1, 1]",
+            json!({"at": "index.tip", "position": {"to": [0.3, 0.1, 0.9],
+                "kp": [1, 1, -1, 1, 1, 1]}}),
+            "position.kp",
+            " is negative: a negative gain makes the loop diverge",
+        ),
+    ];
+    let r = robot("right-hand");
+    for (toml_key, point, json_path, message) in cases {
+        let text = format!(
+            "robot = \"right-hand\"\n[states.a]\nterminal = true\npoints = [\n  {{ at = \"index.tip\", position = [0.3, 0.1, 0.9], {toml_key} }},\n]\n"
+        );
+        let err = saen_task::file::load_task_str("p.toml", "p", &text, std::path::Path::new("."))
+            .unwrap_err()
+            .to_string();
+        let file_key = json_path.rsplit('.').next().unwrap();
+        assert!(err.contains("p.toml:5:"), "{err}");
+        assert!(
+            err.contains(&format!("`states.a.points[0].{file_key}`{message}")),
+            "{err} lacks {message}"
+        );
+        let req = parse(json!({"q": vec![0.0; 17], "points": [point]}));
+        let e = solve(&r, &req).unwrap_err().to_string();
+        assert_eq!(e, format!("`points[0].{json_path}`{message}"));
     }
 }

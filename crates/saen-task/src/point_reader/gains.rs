@@ -1,13 +1,13 @@
-//! Reading gains and weights: a number, 6 numbers (diagonal) or 6×6 rows.
+//! Gains and weights of a control point (and a task's default gains): a number, 6 numbers
+//! (diagonal) or 6×6 rows.
 
-use saen_config::Value;
-
+use super::Field;
 use crate::Gain;
 
 /// A gain: `k` (same on all six axes), `[k1..k6]` or `[[..6]; 6]`; a
 /// negative one (an eigenvalue with negative real part) is an error: the
 /// loop would push the error up instead of down.
-pub(crate) fn gain(v: &Value<'_>) -> Option<Gain> {
+pub(crate) fn gain<F: Field>(v: &F) -> Option<Gain> {
     let g = gain_any_sign(v)?;
     let negative = match &g {
         Gain::Diagonal(d) => d.iter().any(|k| *k < 0.0),
@@ -26,32 +26,24 @@ pub(crate) fn gain(v: &Value<'_>) -> Option<Gain> {
     Some(g)
 }
 
-fn gain_any_sign(v: &Value<'_>) -> Option<Gain> {
-    if let Some(items) = v.raw().as_array() {
-        let rows = v.array()?;
-        if items.iter().all(|i| i.get_ref().is_array()) {
-            if rows.len() != 6 {
-                v.error(format!("`{}` must be 6 rows of 6 numbers", v.path()));
-                return None;
-            }
-            let mut m = [[0.0; 6]; 6];
-            let mut ok = true;
-            for (r, row) in rows.iter().enumerate() {
-                match row.numbers::<6>() {
-                    Some(vals) => m[r] = vals,
-                    None => ok = false,
-                }
-            }
-            return ok.then(|| Gain::Full(Box::new(m)));
-        }
+fn gain_any_sign<F: Field>(v: &F) -> Option<Gain> {
+    if v.is_nested_array() {
+        let rows = v.rows::<6>()?;
+        let Ok(m) = <[[f64; 6]; 6]>::try_from(rows) else {
+            v.error(format!("`{}` must be 6 rows of 6 numbers", v.path()));
+            return None;
+        };
+        return Some(Gain::Full(Box::new(m)));
+    }
+    if v.is_array() {
         return v.numbers::<6>().map(Gain::Diagonal);
     }
     v.f64().map(|k| Gain::Diagonal([k; 6]))
 }
 
 /// Weights: one number (all axes) or six, each ≥ 0.
-pub(crate) fn weight(v: &Value<'_>) -> Option<[f64; 6]> {
-    let w = if v.raw().as_array().is_some() {
+pub(crate) fn weight<F: Field>(v: &F) -> Option<[f64; 6]> {
+    let w = if v.is_array() {
         v.numbers::<6>()?
     } else {
         [v.f64()?; 6]

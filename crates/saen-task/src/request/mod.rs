@@ -17,21 +17,34 @@
 //! name or `{"link", "point", "normal"?}`. `options`: `period` (s, default
 //! 0.005), `damping` (λ; absent = exact), `rank_tolerance`,
 //! `conflict_threshold`, `limits` (default true).
+//!
+//! serde reads the JSON (types, unknown fields); what each point *is* — its site,
+//! reference kind, gains, weight, orientation — is decided by the same reader as a task
+//! file's points ([`crate::point_reader`]), with the same checks and messages, at JSON
+//! paths. Every problem of every point is reported at once.
 
 use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 
-use nalgebra::{Point3, Rotation3, Unit, Vector3};
+mod fields;
+mod solved;
+
+use nalgebra::Unit;
 use saen_config::did_you_mean;
+use saen_control::{
+    ControlConfig, ControlError, ControlPoint, Controller, Reference, Site, Solver,
+};
 use saen_model::{BodyPoint, Robot};
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 
-use crate::{
-    ControlConfig, ControlError, ControlPoint, Controller, Gain6, Method, PointError, Reference,
-    Site, Solver,
-};
+pub use solved::Solved;
+
+use crate::point_reader::{self, PointSpec};
+use crate::runner::point::gain6;
+use crate::{OrientationGoal, PointReference, PositionGoal};
+use fields::{JsonPoint, Problems};
 
 /// A whole request.
 #[derive(Debug, Clone, Deserialize)]
@@ -186,46 +199,14 @@ pub enum RequestError {
     /// A number is NaN or infinite.
     #[error("`{path}` is not finite")]
     NonFinite {
-        /// Where, e.g. `points[2].velocity[1]`.
+        /// Where, e.g. `q[2]`.
         path: String,
     },
-    /// A location name that does not exist.
-    #[error("points[{index}]: unknown location `{name}`{}", hint(suggestion))]
-    UnknownLocation {
-        /// Point index.
-        index: usize,
-        /// The name.
-        name: String,
-        /// A close name.
-        suggestion: Option<String>,
-    },
-    /// A link name that does not exist.
-    #[error("points[{index}]: unknown link `{name}`{}", hint(suggestion))]
-    UnknownLink {
-        /// Point index.
-        index: usize,
-        /// The name.
-        name: String,
-        /// A close name.
-        suggestion: Option<String>,
-    },
-    /// Not exactly one reference.
-    #[error("points[{index}]: give exactly one of `velocity`, `position`, `force` (got {count})")]
-    ReferenceCount {
-        /// Point index.
-        index: usize,
-        /// How many were given.
-        count: usize,
-    },
-    /// A force point without a measured force.
-    #[error(
-        "points[{index}] has a force reference: give `measured_force.\"{at}\"` (or `force.measured`)"
-    )]
-    MissingForce {
-        /// Point index.
-        index: usize,
-        /// Its site.
-        at: String,
+    /// Points that do not read or do not resolve on the robot, every problem at once.
+    #[error("{}", problems.join("\n"))]
+    Points {
+        /// One message per problem, each naming its JSON path (`points[2].weight`).
+        problems: Vec<String>,
     },
     /// A measured force for a location with no force point.
     #[error(
@@ -237,20 +218,6 @@ pub enum RequestError {
         name: String,
         /// A force point location with a close name.
         suggestion: Option<String>,
-    },
-    /// A force point on a link point without `normal`.
-    #[error("points[{index}]: a force reference on a link point needs `at.normal`")]
-    NoNormal {
-        /// Point index.
-        index: usize,
-    },
-    /// A bad vector (zero normal) or rotation matrix.
-    #[error("points[{index}]: {reason}")]
-    Invalid {
-        /// Point index.
-        index: usize,
-        /// What is wrong.
-        reason: &'static str,
     },
     /// The controller refused the set-up or the cycle.
     #[error(transparent)]
@@ -284,61 +251,6 @@ pub struct Prepared {
     pub labels: Vec<At>,
 }
 
-/// The answer to a request.
-#[derive(Debug, Clone)]
-pub struct Solved {
-    /// `θ̇` (DOF order).
-    pub qdot: Vec<f64>,
-    /// `E`.
-    pub error: f64,
-    /// Rank of `C J`.
-    pub rank: usize,
-    /// DOFs moving some weighted point.
-    pub active: usize,
-    /// Kernel used.
-    pub method: Method,
-    /// Per point: its `at` and its part of `E`.
-    pub points: Vec<(At, PointError)>,
-    /// Names of the DOFs the limits saturated.
-    pub saturated: Vec<String>,
-    /// Whether `E` passed `conflict_threshold` (and the worst point).
-    pub conflict: Option<usize>,
-    /// Stability warnings of the gains.
-    pub warnings: Vec<String>,
-}
-
-impl Solved {
-    /// The answer as `saen solve --json` writes it (and `saen.solve` returns it):
-    /// `dof_names`, `qdot`, `E`, `rank`, `active`, `method`, `points` (`at`,
-    /// `share`, `contribution`, `residual`), `saturated`, `conflict`, `warnings`.
-    pub fn to_json(&self, dof_names: &[&str]) -> serde_json::Value {
-        use serde_json::json;
-        let at_json = |at: &At| match at {
-            At::Location(n) => json!(n),
-            At::Body { link, point, .. } => json!({"link": link, "point": point}),
-        };
-        let points: Vec<serde_json::Value> = self
-            .points
-            .iter()
-            .map(|(at, e)| {
-                json!({"at": at_json(at), "share": e.share, "contribution": e.contribution, "residual": e.residual})
-            })
-            .collect();
-        json!({
-            "dof_names": dof_names,
-            "qdot": self.qdot,
-            "E": self.error,
-            "rank": self.rank,
-            "active": self.active,
-            "method": self.method,
-            "points": points,
-            "saturated": self.saturated,
-            "conflict": self.conflict.map(|p| json!({"worst_point": p})),
-            "warnings": self.warnings,
-        })
-    }
-}
-
 fn config(o: &Options) -> Result<ControlConfig, RequestError> {
     let mut c = ControlConfig::default();
     for (name, v) in [
@@ -368,97 +280,103 @@ fn config(o: &Options) -> Result<ControlConfig, RequestError> {
     Ok(c)
 }
 
-fn site(robot: &Robot, index: usize, at: &At) -> Result<Site, RequestError> {
+/// The site of a read point on `robot` (a problem recorded when its name is unknown).
+fn site(robot: &Robot, index: usize, at: &point_reader::At, problems: &Problems) -> Option<Site> {
     match at {
-        At::Location(name) => match robot.hand.location(name) {
-            Some(l) => Ok(Site::from(l)),
-            None => Err(RequestError::UnknownLocation {
-                index,
-                name: name.clone(),
-                suggestion: robot.hand.suggest(name).map(str::to_string),
-            }),
+        point_reader::At::Location { name, .. } => match robot.hand.location(name) {
+            Some(l) => Some(Site::from(l)),
+            None => {
+                let hint = hint(&robot.hand.suggest(name).map(str::to_string));
+                problems.push(format!("points[{index}]: unknown location `{name}`{hint}"));
+                None
+            }
         },
-        At::Body {
+        point_reader::At::Link {
             link,
             point,
             normal,
+            ..
         } => {
             let m = &robot.model;
-            let id = m.link_id(link).ok_or_else(|| RequestError::UnknownLink {
-                index,
-                name: link.clone(),
-                suggestion: did_you_mean(link, m.links().iter().map(|l| l.name.as_str()))
-                    .map(str::to_string),
-            })?;
-            finite(|| format!("points[{index}].at.point"), point)?;
-            let normal = match normal {
-                Some(nv) => {
-                    finite(|| format!("points[{index}].at.normal"), nv)?;
-                    let v = Vector3::from(*nv);
-                    if v.norm() < 1e-9 {
-                        return Err(RequestError::Invalid {
-                            index,
-                            reason: "`at.normal` must not be zero",
-                        });
-                    }
-                    Some(Unit::new_normalize(v))
-                }
-                None => None,
+            let Some(id) = m.link_id(link) else {
+                let names = m.links().iter().map(|l| l.name.as_str());
+                let hint = hint(&did_you_mean(link, names).map(str::to_string));
+                problems.push(format!("points[{index}]: unknown link `{link}`{hint}"));
+                return None;
             };
-            Ok(Site::Body {
-                point: BodyPoint::new(id, Point3::from(*point)),
-                normal,
+            Some(Site::Body {
+                point: BodyPoint::new(id, *point),
+                normal: normal.map(Unit::new_normalize),
             })
         }
     }
 }
 
-fn rotation(index: usize, rows: &[[f64; 3]; 3]) -> Result<Rotation3<f64>, RequestError> {
-    for (r, row) in rows.iter().enumerate() {
-        finite(|| format!("points[{index}].position.rotation[{r}]"), row)?;
-    }
-    crate::rotation::from_rows(rows).ok_or(RequestError::Invalid {
-        index,
-        reason: "`position.rotation` is not a rotation matrix (orthonormal rows within 1e-6, determinant +1)",
+/// A read point's reference as the controller's: a request's points are instantaneous
+/// (no durations, ramps or relative goals; its format has no keys for them).
+fn reference(spec: &PointSpec) -> Option<Reference> {
+    Some(match &spec.reference {
+        PointReference::Velocity {
+            linear: Some(l),
+            angular: Some(a),
+            ..
+        } => Reference::velocity([l.x, l.y, l.z, a.x, a.y, a.z]),
+        PointReference::Position {
+            goal: PositionGoal::To(p),
+            orientation,
+            kp,
+            ..
+        } => {
+            let rot = match orientation {
+                OrientationGoal::To(r) => Some(*r),
+                OrientationGoal::Free => None,
+                OrientationGoal::Hold => return None,
+            };
+            let mut r = Reference::position(*p, rot);
+            if let (Some(k), Reference::Position { gain, .. }) = (kp, &mut r) {
+                *gain = gain6(k);
+            }
+            r
+        }
+        PointReference::Force { force, kf, .. } => {
+            let mut r = Reference::force(*force);
+            if let (Some(k), Reference::Force { gain, .. }) = (kf, &mut r) {
+                *gain = gain6(k);
+            }
+            r
+        }
+        _ => return None,
     })
 }
 
-fn reference(index: usize, p: &PointRequest) -> Result<Reference, RequestError> {
-    let count = usize::from(p.velocity.is_some())
-        + usize::from(p.position.is_some())
-        + usize::from(p.force.is_some());
-    if count != 1 {
-        return Err(RequestError::ReferenceCount { index, count });
-    }
-    if let Some(v) = &p.velocity {
-        finite(|| format!("points[{index}].velocity"), v)?;
-        return Ok(Reference::velocity(*v));
-    }
-    if let Some(pos) = &p.position {
-        finite(|| format!("points[{index}].position.to"), &pos.to)?;
-        let rot = pos
-            .rotation
-            .as_ref()
-            .map(|r| rotation(index, r))
-            .transpose()?;
-        let mut r = Reference::position(Point3::from(pos.to), rot);
-        if let (Some(kp), Reference::Position { gain, .. }) = (&pos.kp, &mut r) {
-            finite(|| format!("points[{index}].position.kp"), kp)?;
-            *gain = Gain6::diagonal(*kp);
+/// The measured force of a force point, from `force.measured` or `measured_force`.
+fn measured(req: &Request, index: usize, p: &PointRequest, problems: &Problems) -> Option<f64> {
+    let f = p.force.as_ref()?;
+    let v = match &p.at {
+        At::Location(name) => f.measured.or_else(|| req.measured_force.get(name).copied()),
+        At::Body { normal: None, .. } => {
+            problems.push(format!(
+                "points[{index}]: a force reference on a link point needs `at.normal`"
+            ));
+            return None;
         }
-        return Ok(r);
+        At::Body { .. } => f.measured,
+    };
+    match v {
+        Some(v) if v.is_finite() => Some(v),
+        Some(_) => {
+            problems.push(format!("`points[{index}]` measured force is not finite"));
+            None
+        }
+        None => {
+            let key = match &p.at {
+                At::Location(name) => format!("`measured_force.\"{name}\"` (or `force.measured`)"),
+                At::Body { .. } => "`force.measured`".to_string(),
+            };
+            problems.push(format!("points[{index}] has a force reference: give {key}"));
+            None
+        }
     }
-    let f = p
-        .force
-        .as_ref()
-        .ok_or(RequestError::ReferenceCount { index, count: 0 })?;
-    finite(|| format!("points[{index}].force.to"), &[f.to])?;
-    let mut r = Reference::force(f.to);
-    if let (Some(kf), Reference::Force { gain, .. }) = (&f.kf, &mut r) {
-        finite(|| format!("points[{index}].force.kf"), kf)?;
-        *gain = Gain6::diagonal(*kf);
-    }
-    Ok(r)
 }
 
 /// Checks a request against `robot` and builds its controller.
@@ -477,41 +395,58 @@ pub fn prepare(robot: &Robot, req: &Request) -> Result<Prepared, RequestError> {
         });
     }
     let mut controller = Controller::new(Arc::clone(m), config(&req.options)?)?;
+    let problems = Problems::default();
     let mut forces = Vec::new();
-    let mut labels = Vec::new();
     let mut cps = Vec::with_capacity(req.points.len());
     for (index, p) in req.points.iter().enumerate() {
-        let site = site(robot, index, &p.at)?;
-        let reference = reference(index, p)?;
-        if let (Some(f), At::Location(name)) = (&p.force, &p.at) {
-            let v = f.measured.or_else(|| req.measured_force.get(name).copied());
-            let v = v.ok_or_else(|| RequestError::MissingForce {
-                index,
-                at: name.clone(),
-            })?;
-            finite(|| format!("measured_force.\"{name}\""), &[v])?;
-            forces.push(v);
-        } else if let (Some(f), At::Body { normal, .. }) = (&p.force, &p.at) {
-            if normal.is_none() {
-                return Err(RequestError::NoNormal { index });
-            }
-            let v = f.measured.ok_or_else(|| RequestError::MissingForce {
-                index,
-                at: p.at.to_string(),
-            })?;
-            finite(|| format!("points[{index}].force.measured"), &[v])?;
-            forces.push(v);
-        }
+        let fields = JsonPoint {
+            point: p,
+            index,
+            problems: &problems,
+        };
+        let spec = point_reader::read_point(&fields);
+        let at = match &spec {
+            Ok(s) => Some(&s.at),
+            Err(at) => at.as_ref(),
+        };
+        let site = at.and_then(|at| site(robot, index, at, &problems));
+        let force = p
+            .force
+            .as_ref()
+            .and_then(|_| measured(req, index, p, &problems));
+        let (Ok(spec), Some(site)) = (spec, site) else {
+            continue;
+        };
+        let Some(reference) = reference(&spec) else {
+            problems.push(format!(
+                "points[{index}]: not a reference a request can hold"
+            ));
+            continue;
+        };
+        forces.extend(force);
         let mut cp = ControlPoint::new(site, reference);
-        if let Some(w) = p.weight {
-            finite(|| format!("points[{index}].weight"), &w)?;
+        if let Some(w) = spec.weight {
             cp = cp.with_weight(w);
         }
         cps.push(cp);
-        labels.push(p.at.clone());
+    }
+    let problems = problems.into_inner();
+    if !problems.is_empty() {
+        return Err(RequestError::Points { problems });
     }
     // Planned once for all points (one by one is quadratic in points).
     controller.add_points(cps)?;
+    unused_forces(req)?;
+    Ok(Prepared {
+        controller,
+        q: req.q.clone(),
+        forces,
+        labels: req.points.iter().map(|p| p.at.clone()).collect(),
+    })
+}
+
+/// A `measured_force` key naming no force point's location is an error (a typo).
+fn unused_forces(req: &Request) -> Result<(), RequestError> {
     let force_sites: Vec<&str> = req
         .points
         .iter()
@@ -521,22 +456,17 @@ pub fn prepare(robot: &Robot, req: &Request) -> Result<Prepared, RequestError> {
             At::Body { .. } => None,
         })
         .collect();
-    if let Some(name) = req
+    match req
         .measured_force
         .keys()
         .find(|k| !force_sites.contains(&k.as_str()))
     {
-        return Err(RequestError::UnusedForce {
+        Some(name) => Err(RequestError::UnusedForce {
             name: name.clone(),
             suggestion: did_you_mean(name, force_sites.iter().copied()).map(str::to_string),
-        });
+        }),
+        None => Ok(()),
     }
-    Ok(Prepared {
-        controller,
-        q: req.q.clone(),
-        forces,
-        labels,
-    })
 }
 
 /// Runs one cycle of a request.
