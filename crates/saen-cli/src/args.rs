@@ -222,8 +222,15 @@ pub struct EmulateArgs {
     #[arg(long, value_name = "FILE")]
     pub skin_frame: Option<PathBuf>,
     /// Where the skin frames go (default: the hardware file's `[skin] udp`).
-    #[arg(long, value_name = "IP:PORT")]
+    #[arg(long, value_name = "IP:PORT", conflicts_with = "skin_serial")]
     pub skin_to: Option<String>,
+    /// Send the skin frames down a pseudo-terminal linked at this path instead (a serial
+    /// skin; the hardware file's `[skin] serial` names the same path).
+    #[arg(long, value_name = "LINK")]
+    pub skin_serial: Option<PathBuf>,
+    /// On a serial skin, also send garbage between frames and cut some frames short.
+    #[arg(long, requires = "skin_serial")]
+    pub skin_noise: bool,
     /// The skin stops sending this long after the run start (s).
     #[arg(long, value_name = "S")]
     pub skin_stop_after: Option<f64>,

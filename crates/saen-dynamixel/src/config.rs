@@ -47,13 +47,28 @@ pub struct ExitConfig {
     pub torque_off: bool,
 }
 
-/// A touch skin sending taxel frames to a UDP port (docs/hardware.md, "Touch from a skin").
+/// A touch skin sending taxel frames over UDP or a serial line (docs/hardware.md, "Touch
+/// from a skin").
 #[derive(Debug, Clone, PartialEq)]
 pub struct SkinConfig {
-    /// Where saen listens (e.g. `0.0.0.0:7400`).
-    pub udp: SocketAddr,
+    /// Where the frames come in.
+    pub link: SkinLink,
     /// The skin's scan period (s); a frame older than two periods reads as no data.
     pub scan_period_s: f64,
+}
+
+/// How a skin's frames reach saen.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SkinLink {
+    /// UDP datagrams to this address (saen listens, e.g. `0.0.0.0:7400`).
+    Udp(SocketAddr),
+    /// A byte stream on a serial device (e.g. `/dev/ttyACM0`, or an emulator's link).
+    Serial {
+        /// The device.
+        path: PathBuf,
+        /// Its speed (bit/s, one of [`crate::BAUD_RATES`]).
+        baud: u32,
+    },
 }
 
 /// One servo and the DOF it drives. The servo angle is
@@ -279,21 +294,65 @@ fn read_exit(root: &TableReader<'_>) -> ExitConfig {
     e
 }
 
+fn read_udp(v: &Value<'_>) -> Option<SkinLink> {
+    let text = v.str()?;
+    match text.parse::<SocketAddr>() {
+        Ok(a) => Some(SkinLink::Udp(a)),
+        Err(_) => {
+            v.error_with_help(
+                format!("`{}` = \"{text}\" is not an address", v.path()),
+                "give IP:PORT, e.g. \"0.0.0.0:7400\"",
+            );
+            None
+        }
+    }
+}
+
+fn read_serial(t: &TableReader<'_>, v: &Value<'_>) -> Option<SkinLink> {
+    let path = v.str().map(PathBuf::from);
+    let mut baud = Some(1_000_000);
+    if let Some(b) = t.get("baud") {
+        baud = b.usize().and_then(|x| {
+            let ok = u32::try_from(x)
+                .ok()
+                .filter(|x| crate::BAUD_RATES.contains(x));
+            if ok.is_none() {
+                b.error_with_help(
+                    format!("`{}` = {x} is not a serial speed saen can set", b.path()),
+                    format!("one of {:?}", crate::BAUD_RATES),
+                );
+            }
+            ok
+        });
+    }
+    Some(SkinLink::Serial {
+        path: path?,
+        baud: baud?,
+    })
+}
+
 fn read_skin(root: &TableReader<'_>, robot: Option<&Robot>) -> Option<SkinConfig> {
     let t = root.get("skin").and_then(|v| v.table())?;
-    let udp = t.require("udp").and_then(|v| {
-        let text = v.str()?;
-        match text.parse::<SocketAddr>() {
-            Ok(a) => Some(a),
-            Err(_) => {
-                v.error_with_help(
-                    format!("`{}` = \"{text}\" is not an address", v.path()),
-                    "give IP:PORT, e.g. \"0.0.0.0:7400\"",
-                );
-                None
+    let link = match (t.get("udp"), t.get("serial")) {
+        (Some(u), None) => {
+            if let Some(b) = t.get("baud") {
+                b.error("`skin.baud` goes with `serial`, not with `udp`".to_string());
             }
+            read_udp(&u)
         }
-    });
+        (None, Some(s)) => read_serial(&t, &s),
+        (Some(u), Some(_)) => {
+            u.error("`[skin]`: give either `udp` or `serial`, not both".to_string());
+            None
+        }
+        (None, None) => {
+            t.diags().error(
+                "`[skin]` needs `udp = \"IP:PORT\"` or `serial = \"/dev/…\"`".to_string(),
+                Some(t.span()),
+            );
+            None
+        }
+    };
     let mut period = Duration::from_millis(20);
     seconds(&t, "scan_period_s", 1.0, &mut period);
     if period < Duration::from_micros(100) {
@@ -314,7 +373,7 @@ fn read_skin(root: &TableReader<'_>, robot: Option<&Robot>) -> Option<SkinConfig
         );
     }
     Some(SkinConfig {
-        udp: udp?,
+        link: link?,
         scan_period_s: period.as_secs_f64(),
     })
 }
@@ -503,6 +562,44 @@ mod tests {
                 .iter()
                 .all(|s| s.mode == Mode::Position && s.p_gain == 500)
         );
+    }
+
+    #[test]
+    fn issue_11_a_skin_is_on_udp_or_on_a_serial_port() {
+        let servos = right_hand_servos();
+        let hw = parse(&format!(
+            "robot = \"right-hand\"\n[skin]\nserial = \"/dev/ttyACM0\"\nbaud = 921600\n{servos}"
+        ))
+        .unwrap();
+        let skin = hw.skin.unwrap();
+        assert_eq!(
+            skin.link,
+            SkinLink::Serial {
+                path: PathBuf::from("/dev/ttyACM0"),
+                baud: 921_600
+            }
+        );
+        assert_eq!(skin.scan_period_s, 0.02);
+        let hw = parse(&format!(
+            "robot = \"right-hand\"\n[skin]\nudp = \"0.0.0.0:7400\"\n{servos}"
+        ))
+        .unwrap();
+        assert!(matches!(hw.skin.unwrap().link, SkinLink::Udp(_)));
+        for (skin, message) in [
+            ("udp = \"0.0.0.0:7400\"\nserial = \"/dev/x\"", "not both"),
+            ("scan_period_s = 0.02", "needs `udp"),
+            ("serial = \"/dev/x\"\nbaud = 12345", "not a serial speed"),
+            (
+                "udp = \"0.0.0.0:7400\"\nbaud = 115200",
+                "goes with `serial`",
+            ),
+            ("serail = \"/dev/x\"", "did you mean `serial`?"),
+        ] {
+            let e =
+                parse(&format!("robot = \"right-hand\"\n[skin]\n{skin}\n{servos}")).unwrap_err();
+            assert!(e.contains(message), "{skin}: {e}");
+            assert!(e.contains("hw.toml:"), "{e}");
+        }
     }
 
     #[test]

@@ -88,6 +88,17 @@ pub enum HardwareError {
         #[source]
         source: saen_touch::TouchError,
     },
+    /// The touch skin's serial port could not be opened or set up.
+    #[error("the touch skin ([skin] serial = {}): cannot {what}: {source}", path.display())]
+    SkinPort {
+        /// The port.
+        path: std::path::PathBuf,
+        /// What failed.
+        what: &'static str,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
     /// The bus failed while preparing.
     #[error("the servo bus failed while {during}: {source}")]
     Bus {

@@ -13,13 +13,13 @@ use std::time::{Duration, Instant};
 use dynamixel2::{Bus, ReadError};
 use saen_model::Limits;
 use saen_task::plant::{Actuation, Plant, PlantError};
-use saen_touch::{Scan, SkinStats, TouchSource, UdpSkin};
+use saen_touch::{Scan, SkinStats, TouchSource};
 
-use crate::HardwareError;
 use crate::config::HardwareConfig;
 use crate::stuffing;
 use crate::table;
 use crate::watchdog::{Reply, Trip, Verdict, Watchdog};
+use crate::{HardwareError, Skin};
 
 /// Instruction codes used directly (dynamixel2 names them too, privately).
 const SYNC_READ: u8 = 0x82;
@@ -56,7 +56,7 @@ pub struct DynamixelPlant {
     replies: Vec<Reply>,
     goal: Vec<i32>,
     watchdog: Watchdog,
-    skin: Option<UdpSkin>,
+    skin: Option<Skin>,
     trip: Option<Trip>,
     time: f64,
     deadline: Instant,
@@ -105,10 +105,7 @@ impl DynamixelPlant {
                 source,
             })?;
         let skin = match &config.skin {
-            Some(c) => Some(
-                UdpSkin::bind(c.udp, config.robot.hand.taxels.len(), c.scan_period_s)
-                    .map_err(|source| HardwareError::Skin { source })?,
-            ),
+            Some(c) => Some(Skin::open(c, config.robot.hand.taxels.len())?),
             None => None,
         };
         let n = config.servos.len();
@@ -367,7 +364,7 @@ impl DynamixelPlant {
 
     /// What the touch skin delivered so far (`None` without a `[skin]`).
     pub fn skin_stats(&self) -> Option<SkinStats> {
-        self.skin.as_ref().map(UdpSkin::stats)
+        self.skin.as_ref().map(Skin::stats)
     }
 
     /// The hardware configuration.

@@ -12,59 +12,26 @@
 
 use std::net::{SocketAddr, UdpSocket};
 
-use crate::wire::{self, MAX_FRAME_LEN};
-use crate::{Scan, TaxelStatus, TouchError, TouchFrame, TouchSource};
+use crate::wire::MAX_FRAME_LEN;
+use crate::{Scan, SkinReceiver, SkinStats, TouchError, TouchSource};
 
 /// Datagrams read per [`TouchSource::latest`] call at most (bounded work per cycle; a skin
 /// sending faster than this per control period falls behind, and its frames go stale).
 pub const MAX_DRAIN: usize = 64;
-
-/// What the source has seen.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct SkinStats {
-    /// Frames accepted.
-    pub frames: u64,
-    /// Datagrams that were not a valid frame (length, magic, version, count).
-    pub malformed: u64,
-    /// Valid frames with another taxel count than the layout's.
-    pub wrong_size: u64,
-    /// Frames whose sequence number or sensor time did not advance (late or repeated).
-    pub out_of_order: u64,
-    /// Socket errors other than "nothing to read".
-    pub socket_errors: u64,
-}
 
 /// A skin sending taxel frames to a UDP port.
 #[derive(Debug)]
 pub struct UdpSkin {
     socket: UdpSocket,
     buf: Vec<u8>,
-    frame: TouchFrame,
-    scan_period: f64,
-    received: Option<f64>,
-    last: Option<(u32, u64)>,
-    seq: u64,
-    stats: SkinStats,
+    receiver: SkinReceiver,
 }
 
 impl UdpSkin {
     /// Binds `addr` (e.g. `0.0.0.0:7400`; port 0 picks one) for frames of `taxels` taxels
     /// sent every `scan_period` s.
     pub fn bind(addr: SocketAddr, taxels: usize, scan_period: f64) -> Result<Self, TouchError> {
-        if !(1..=wire::MAX_TAXELS).contains(&taxels) {
-            return Err(TouchError::BadSetting {
-                name: "skin taxels",
-                value: taxels as f64,
-                reason: "a skin frame carries 1 to 8192 taxels (the robot's layout has none, or too many)",
-            });
-        }
-        if !(scan_period.is_finite() && (1e-4..=1.0).contains(&scan_period)) {
-            return Err(TouchError::BadSetting {
-                name: "scan_period_s",
-                value: scan_period,
-                reason: "must be in 0.0001..=1 s",
-            });
-        }
+        let receiver = SkinReceiver::new(taxels, scan_period)?;
         let socket = UdpSocket::bind(addr)
             .and_then(|s| s.set_nonblocking(true).map(|()| s))
             .map_err(|source| TouchError::Socket {
@@ -76,12 +43,7 @@ impl UdpSkin {
             // One byte more than the largest frame: a longer datagram is cut there and
             // refused for its length.
             buf: vec![0; MAX_FRAME_LEN + 1],
-            frame: TouchFrame::zeros(taxels),
-            scan_period,
-            received: None,
-            last: None,
-            seq: 0,
-            stats: SkinStats::default(),
+            receiver,
         })
     }
 
@@ -92,82 +54,39 @@ impl UdpSkin {
 
     /// What the source has seen so far.
     pub fn stats(&self) -> SkinStats {
-        self.stats
+        self.receiver.stats()
     }
 
     /// The skin's scan period (s).
     pub fn scan_period(&self) -> f64 {
-        self.scan_period
-    }
-
-    /// Takes one datagram of `n` bytes received at `now`.
-    fn take(&mut self, n: usize, now: f64) {
-        let frame = match wire::decode(&self.buf[..n]) {
-            Ok(f) => f,
-            Err(_) => {
-                self.stats.malformed += 1;
-                return;
-            }
-        };
-        if frame.taxel_count() != self.frame.len() {
-            self.stats.wrong_size += 1;
-            return;
-        }
-        if let Some((seq, us)) = self.last
-            && (!wire::seq_after(frame.seq, seq) || frame.sensor_us < us)
-        {
-            self.stats.out_of_order += 1;
-            return;
-        }
-        let step = self.last.map_or(0, |(seq, _)| frame.seq.wrapping_sub(seq));
-        self.last = Some((frame.seq, frame.sensor_us));
-        self.seq += u64::from(step);
-        let values = self.frame.pressure.iter_mut().zip(&mut self.frame.status);
-        for ((p, s), v) in values.zip(frame.pressures()) {
-            *p = f64::from(v);
-            *s = if v.is_finite() {
-                TaxelStatus::Ok
-            } else {
-                TaxelStatus::Faulty
-            };
-        }
-        self.frame.seq = self.seq;
-        self.frame.stamp = now;
-        self.received = Some(now);
-        self.stats.frames += 1;
+        self.receiver.scan_period()
     }
 }
 
 impl TouchSource for UdpSkin {
     fn taxel_count(&self) -> usize {
-        self.frame.len()
+        self.receiver.taxel_count()
     }
 
     fn latest(&mut self, now: f64) -> Option<Scan<'_>> {
         for _ in 0..MAX_DRAIN {
             match self.socket.recv(&mut self.buf) {
-                Ok(n) => self.take(n, now),
+                Ok(n) => self.receiver.take(&self.buf[..n], now),
                 Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => break,
                 Err(_) => {
-                    self.stats.socket_errors += 1;
+                    self.receiver.count_io_error();
                     break;
                 }
             }
         }
-        let received = self.received?;
-        if now - received > 2.0 * self.scan_period {
-            return None;
-        }
-        Some(Scan {
-            frame: &self.frame,
-            age: self.frame.age(now),
-        })
+        self.receiver.latest(now)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{TaxelStatus, wire};
 
     fn pair(taxels: usize) -> (UdpSkin, UdpSocket, SocketAddr) {
         let skin = UdpSkin::bind("127.0.0.1:0".parse().unwrap(), taxels, 0.02).unwrap();

@@ -1,11 +1,13 @@
 //! `saen emulate`: a hardware file's servos on a pseudo-terminal, until Ctrl-C (or the
-//! vanish fault), and optionally a touch skin sending taxel frames over UDP.
+//! vanish fault), and optionally a touch skin sending taxel frames over UDP or a serial
+//! pseudo-terminal.
 
 use std::net::{Ipv4Addr, SocketAddr};
 use std::time::Duration;
 
 use miette::{Result, miette};
 use saen_dynamixel::HardwareConfig;
+use saen_dynamixel::config::SkinLink;
 use saen_dynamixel::emulator::{Emulator, Faults, LinkedPty, SkinSender};
 use saen_session::StopFlag;
 use saen_touch::TaxelStatus;
@@ -105,37 +107,53 @@ fn skin_sender(args: &EmulateArgs, hw: &HardwareConfig) -> Result<Option<SkinSen
     let Some(pressures) = skin_pressures(args, hw)? else {
         return Ok(None);
     };
-    let to: SocketAddr = match (&args.skin_to, &hw.skin) {
-        (Some(text), _) => text
-            .parse()
-            .map_err(|_| miette!("--skin-to {text}: expected IP:PORT"))?,
-        (None, Some(skin)) if skin.udp.ip().is_unspecified() => {
-            (Ipv4Addr::LOCALHOST, skin.udp.port()).into()
-        }
-        (None, Some(skin)) => skin.udp,
-        (None, None) => {
-            return Err(miette!(
-                "the emulated skin needs --skin-to IP:PORT (the hardware file has no [skin])"
-            ));
-        }
-    };
     if let Some(s) = args.skin_stop_after
         && !(s.is_finite() && s >= 0.0)
     {
         return Err(miette!("--skin-stop-after must be ≥ 0 s"));
     }
     let period = hw.skin.as_ref().map_or(0.02, |s| s.scan_period_s);
-    let sender = SkinSender::new(
-        to,
-        pressures,
-        Duration::from_secs_f64(period),
-        args.skin_stop_after,
-    )
-    .map_err(|e| miette!("{e}"))?;
-    eprintln!(
-        "saen emulate: a skin sends taxel frames to {to} every {:.1} ms",
-        period * 1e3
-    );
+    let every = Duration::from_secs_f64(period);
+    let ms = period * 1e3;
+    if let Some(link) = &args.skin_serial {
+        let sender = SkinSender::serial(
+            link,
+            pressures,
+            every,
+            args.skin_stop_after,
+            args.skin_noise,
+        )
+        .map_err(|e| miette!("{e}"))?;
+        let noise = if args.skin_noise {
+            " (with garbage and cut frames)"
+        } else {
+            ""
+        };
+        eprintln!(
+            "saen emulate: a serial skin sends taxel frames on {} every {ms:.1} ms{noise}",
+            link.display()
+        );
+        return Ok(Some(sender));
+    }
+    let udp = hw.skin.as_ref().and_then(|s| match &s.link {
+        SkinLink::Udp(a) => Some(*a),
+        _ => None,
+    });
+    let to: SocketAddr = match (&args.skin_to, udp) {
+        (Some(text), _) => text
+            .parse()
+            .map_err(|_| miette!("--skin-to {text}: expected IP:PORT"))?,
+        (None, Some(udp)) if udp.ip().is_unspecified() => (Ipv4Addr::LOCALHOST, udp.port()).into(),
+        (None, Some(udp)) => udp,
+        (None, None) => {
+            return Err(miette!(
+                "the emulated skin needs --skin-to IP:PORT or --skin-serial LINK (the hardware file has no [skin] udp)"
+            ));
+        }
+    };
+    let sender =
+        SkinSender::new(to, pressures, every, args.skin_stop_after).map_err(|e| miette!("{e}"))?;
+    eprintln!("saen emulate: a skin sends taxel frames to {to} every {ms:.1} ms");
     Ok(Some(sender))
 }
 

@@ -106,6 +106,25 @@ impl LinkedPty {
         self.master.as_fd()
     }
 
+    /// Makes [`try_send`](Self::try_send) give up instead of waiting when the client's
+    /// input queue is full (a skin on a cable does not wait for its reader either).
+    pub fn set_nonblocking(&self) -> Result<(), EmulatorError> {
+        use nix::fcntl::{FcntlArg, fcntl};
+        let flags = fcntl(self.master_fd(), FcntlArg::F_GETFL).map_err(sys("fcntl"))?;
+        let flags = OFlag::from_bits_truncate(flags) | OFlag::O_NONBLOCK;
+        fcntl(self.master_fd(), FcntlArg::F_SETFL(flags)).map_err(sys("fcntl"))?;
+        Ok(())
+    }
+
+    /// Writes what fits of `bytes` without waiting (after
+    /// [`set_nonblocking`](Self::set_nonblocking)); returns how many were written.
+    pub fn try_send(&mut self, bytes: &[u8]) -> usize {
+        match self.master.write(bytes) {
+            Ok(n) => n,
+            Err(_) => 0,
+        }
+    }
+
     /// Sends bytes to the client.
     pub fn send(&mut self, bytes: &[u8]) -> Result<(), EmulatorError> {
         self.master

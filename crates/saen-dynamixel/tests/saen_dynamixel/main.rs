@@ -4,3 +4,4 @@
 mod bus;
 mod faults;
 mod run;
+mod serial_skin;

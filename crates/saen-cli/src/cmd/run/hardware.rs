@@ -121,11 +121,12 @@ pub fn run(args: &RunArgs, task: Task) -> Result<ExitCode> {
     outln!("overruns: {} of {} cycles", timing.overruns, end.cycles);
     if let Some(s) = plant.skin_stats() {
         outln!(
-            "skin: {} frames, {} malformed, {} of another size, {} out of order",
+            "skin: {} frames, {} malformed, {} of another size, {} out of order, {} bytes skipped",
             s.frames,
             s.malformed,
             s.wrong_size,
-            s.out_of_order
+            s.out_of_order,
+            s.skipped_bytes
         );
     }
     if let Some(trip) = plant.tripped() {
