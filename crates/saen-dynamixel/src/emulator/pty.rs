@@ -119,10 +119,8 @@ impl LinkedPty {
     /// Writes what fits of `bytes` without waiting (after
     /// [`set_nonblocking`](Self::set_nonblocking)); returns how many were written.
     pub fn try_send(&mut self, bytes: &[u8]) -> usize {
-        match self.master.write(bytes) {
-            Ok(n) => n,
-            Err(_) => 0,
-        }
+        // "Would block" (the queue is full) and any other failure: nothing written.
+        self.master.write(bytes).unwrap_or(0)
     }
 
     /// Sends bytes to the client.

@@ -180,14 +180,15 @@ pub fn read_at<P: PointFields>(t: &P) -> Option<At> {
                 l.error("`link` needs `point = [x, y, z]` (link frame, m)".to_string());
                 return None;
             };
-            let normal = match t.get(Key::Normal) {
-                Some(n) => Some(unit(&n)),
-                None => None,
-            };
+            // `Some(None)` when absent, `None` when unreadable.
+            let normal = t
+                .get(Key::Normal)
+                .map_or(Some(None), |n| unit(&n).map(Some));
+            let (link, point) = (l.str(), p.vec3());
             Some(At::Link {
-                link: l.str()?,
-                point: Point3::from(p.vec3()?),
-                normal: normal.flatten(),
+                link: link?,
+                point: Point3::from(point?),
+                normal: normal?,
                 span: l.span(),
             })
         }
