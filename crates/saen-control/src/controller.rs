@@ -8,6 +8,7 @@ use saen_model::{Kinematics, Model};
 
 use crate::lsq::{CompactSystem, Symbolic, TreeLeastSquares};
 use crate::point::{ControlPoint, Reference, check_weight};
+use crate::reduce::LinkRows;
 use crate::report::{PointError, Report};
 use crate::stability::{Severity, StabilityWarning, classify, worst_loop_gain};
 use crate::{ControlConfig, ControlError};
@@ -27,7 +28,8 @@ pub(crate) struct Slot {
 /// transform `T_p = [[I, −[r_p]×], [0, I]]`, `r_p` from the link origin to
 /// the point. The stacked `W_p T_p` of all points of the link are reduced to
 /// at most six rows by an orthogonal transform before the tree QR, which is
-/// exact and folds ≤ 6 rows per link instead of 6 per point.
+/// exact and folds ≤ 6 rows per link instead of 6 per point
+/// ([`crate::reduce`], which uses the rows' sparsity).
 #[derive(Debug, Clone)]
 pub(crate) struct Group {
     pub(crate) link: saen_model::LinkId,
@@ -48,8 +50,8 @@ pub(crate) struct Workspace {
     pub(crate) rel: Vec<Vector3<f64>>,
     /// Per group: the link twist `J_ℓ θ̇` (for `E`).
     pub(crate) twist: Vec<Vector6<f64>>,
-    /// The stacked `W T` rows of one group and their targets (col-major).
-    pub(crate) stack: Vec<f64>,
+    /// The reduced rows of one group.
+    pub(crate) link: LinkRows,
     pub(crate) block: Vec<f64>,
     pub(crate) slot_of: Vec<usize>,
     pub(crate) ls: TreeLeastSquares,
@@ -68,7 +70,7 @@ impl Workspace {
             vr: Vec::new(),
             rel: Vec::new(),
             twist: Vec::new(),
-            stack: Vec::new(),
+            link: LinkRows::default(),
             block: Vec::new(),
             slot_of: vec![0; n],
             ls: TreeLeastSquares::new(n),
@@ -310,7 +312,7 @@ impl Controller {
         self.ws.vr = vec![Vector6::zeros(); np];
         self.ws.rel = vec![Vector3::zeros(); np];
         self.ws.twist = vec![Vector6::zeros(); self.groups.len()];
-        self.ws.stack = vec![0.0; 6 * kmax * 7];
+        self.ws.link = LinkRows::new(kmax);
         self.ws.block = vec![0.0; 6 * (lmax + 1)];
         self.report.error.points = vec![PointError::default(); np];
         self.number_force_points();

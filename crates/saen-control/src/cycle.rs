@@ -5,10 +5,9 @@ use nalgebra::{Vector3, Vector6};
 use saen_model::BodyPoint;
 
 use crate::ControlError;
-use crate::controller::{Controller, Group, Slot, Workspace};
+use crate::controller::{Controller, Slot, Workspace};
 use crate::force::ForceReadout;
 use crate::limits::{saturate, velocity_interval};
-use crate::lsq::qr_in_place;
 use crate::point::Reference;
 use crate::reference::velocity_reference;
 use crate::report::{Conflict, Report};
@@ -118,23 +117,15 @@ impl Controller {
             let m = if let [p] = g.points[..] {
                 single_point_rows(&self.slots[p], &ws.rel[p], &ws.vr[p], jac, &mut ws.block)
             } else {
-                let rows = stack_rows(g, &self.slots, &ws.rel, &ws.vr, &mut ws.stack);
-                if rows == 0 {
+                let points = g
+                    .points
+                    .iter()
+                    .map(|&p| (&self.slots[p].cp.weight, &ws.rel[p], &ws.vr[p]));
+                let m = ws.link.reduce(points);
+                if m == 0 {
                     continue;
                 }
-                qr_in_place(&mut ws.stack[..rows * 7], rows, 7);
-                let m = rows.min(6);
-                let block = &mut ws.block[..m * (l + 1)];
-                // block = R_M · J_ℓ (R_M upper triangular, m × 6), rhs = (Qᵀb)[..m].
-                for k in 0..l {
-                    let jk = &jac[6 * k..6 * k + 6];
-                    for i in 0..m {
-                        block[k * m + i] = (i..6).map(|j| ws.stack[j * rows + i] * jk[j]).sum();
-                    }
-                }
-                for i in 0..m {
-                    block[l * m + i] = ws.stack[6 * rows + i];
-                }
+                ws.link.times_jacobian(jac, &mut ws.block[..m * (l + 1)]);
                 m
             };
             if FOLD && m > 0 {
@@ -276,48 +267,4 @@ fn single_point_rows(
         }
     }
     m
-}
-
-/// Writes the weighted rows `W_p T_p` (6 coefficients on the link twist
-/// `[v_o; ω]`) and targets `W_p v_r` of a group's points into
-/// `stack` (column-major, `rows × 7`); returns `rows`. Zero-weight axes
-/// are skipped.
-fn stack_rows(
-    g: &Group,
-    slots: &[Slot],
-    rel: &[Vector3<f64>],
-    vr: &[Vector6<f64>],
-    stack: &mut [f64],
-) -> usize {
-    let rows: usize = g
-        .points
-        .iter()
-        .map(|&p| slots[p].cp.weight.iter().filter(|w| **w > 0.0).count())
-        .sum();
-    let st = &mut stack[..rows * 7];
-    st.fill(0.0);
-    let mut r = 0;
-    for &p in &g.points {
-        let w = &slots[p].cp.weight;
-        let d = rel[p];
-        for a in 0..6 {
-            if w[a] <= 0.0 {
-                continue;
-            }
-            let wa = w[a];
-            if a < 3 {
-                // v_p = v_o + ω × d: row a of [I, −[d]×] (−[d]× ω = ω × d).
-                st[a * rows + r] = wa;
-                let (c1, c2) = ((a + 1) % 3, (a + 2) % 3);
-                // (ω × d)_a = ω_{a+1} d_{a+2} − ω_{a+2} d_{a+1}.
-                st[(3 + c1) * rows + r] = wa * d[c2];
-                st[(3 + c2) * rows + r] = -wa * d[c1];
-            } else {
-                st[a * rows + r] = wa;
-            }
-            st[6 * rows + r] = wa * vr[p][a];
-            r += 1;
-        }
-    }
-    rows
 }

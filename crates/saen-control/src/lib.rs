@@ -42,6 +42,7 @@ pub mod joint;
 pub mod limits;
 pub mod lsq;
 mod point;
+mod reduce;
 pub mod reference;
 mod report;
 pub mod request;

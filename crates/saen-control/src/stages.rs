@@ -14,6 +14,7 @@
 use saen_model::{JointKind, Model};
 
 use crate::point::Reference;
+use crate::reduce::reduce_flops;
 use crate::{ControlError, Controller, ForceReadout};
 
 /// One stage of the control cycle, in cycle order.
@@ -103,14 +104,15 @@ impl Controller {
             let l = g.pattern.len() as f64;
             jac += 18.0 + chain_flops(&self.model, g.link);
             err += 12.0 * l;
-            let rows: usize = g.points.iter().map(|&p| weighted(&self.slots[p])).sum();
             let m = if let [p] = g.points[..] {
                 let m = weighted(&self.slots[p]) as f64;
                 red += l * (12.0 + m) + m;
                 m
             } else {
-                red += stack_qr_flops(rows) + l * r_times_j_flops(rows.min(6));
-                rows.min(6) as f64
+                let weights = g.points.iter().map(|&p| &self.slots[p].cp.weight);
+                let (f, m) = reduce_flops(weights, g.pattern.len());
+                red += f;
+                m as f64
             };
             if m > 0.0 {
                 qr += 2.0 * m * l;
@@ -196,21 +198,6 @@ fn reference_flops(r: &Reference) -> f64 {
         // The normal in the base frame, Δf, K_f Δf.
         Reference::Force { .. } => 15.0 + 4.0 + 66.0,
     }
-}
-
-/// Stacking `rows` weighted rows of a link's points and their 7-column QR.
-fn stack_qr_flops(rows: usize) -> f64 {
-    let mut f = 3.0 * rows as f64;
-    for k in 0..rows.min(6) {
-        let t = (rows - k - 1) as f64;
-        f += 3.0 * t + 7.0 + (6 - k) as f64 * (4.0 * t + 2.0);
-    }
-    f
-}
-
-/// One column of `R_M J_ℓ` for an `m × 6` upper-triangular `R_M`.
-fn r_times_j_flops(m: usize) -> f64 {
-    (0..m).map(|i| (2 * (6 - i) - 1) as f64).sum()
 }
 
 #[cfg(test)]

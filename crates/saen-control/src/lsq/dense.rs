@@ -398,7 +398,9 @@ pub(crate) fn retriangularize(
 /// Householder QR in place of a small column-major `rows × cols` matrix
 /// whose last column is a right-hand side: the first `min(rows, cols − 1)`
 /// columns are triangularised (the right-hand side transformed alongside),
-/// leaving `R` and `Qᵀb` in the top rows.
+/// leaving `R` and `Qᵀb` in the top rows. The per-link reduction's dense
+/// reference (the cycle uses the sparse one, `crate::reduce`).
+#[cfg(test)]
 pub(crate) fn qr_in_place(a: &mut [f64], rows: usize, cols: usize) {
     let k_end = rows.min(cols - 1);
     for k in 0..k_end {

@@ -29,6 +29,7 @@ mod tree;
 
 pub use tree::{Symbolic, TreeLeastSquares};
 
+#[cfg(test)]
 pub(crate) use dense::qr_in_place;
 
 use dense::DenseWork;
