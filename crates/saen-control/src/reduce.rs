@@ -119,9 +119,9 @@ impl LinkRows {
         }
         let with_x = nr;
         nr += centred_rows(points, 0, cnt[0], &mean[0], &mut rest[nr..]);
-        for a in 1..3 {
-            if ang[a][0] > 0.0 {
-                rest[nr] = angular_row(a, ang[a]);
+        for (a, sums) in ang.iter().enumerate().skip(1) {
+            if sums[0] > 0.0 {
+                rest[nr] = angular_row(a, *sums);
                 nr += 1;
             }
         }
