@@ -423,7 +423,9 @@ mod tests {
             let (a, b) = stacked(&points);
             let (rs, cs) = sparse_reduction(&points);
             prop_assert_eq!(rs.nrows() == 0, a.nrows() == 0);
-            prop_assert!(rs.nrows() <= a.nrows().min(6));
+            // At most six rows (a link with few weighted rows may get more
+            // than the dense QR's: k centred rows of one axis have rank k − 1).
+            prop_assert!(rs.nrows() <= 6);
             let scale = 1.0 + a.norm_squared() + b.norm_squared();
             let gram = (rs.transpose() * &rs - a.transpose() * &a).abs().max();
             let rhs = (rs.transpose() * &cs - a.transpose() * &b).abs().max();
