@@ -22,10 +22,11 @@
 //! square roots and divisions are the three of step 3: the kernels are this
 //! short, so latency, not arithmetic, is what they cost.
 //!
-//! The result is an upper-triangular `R` (its rows sorted by pivot) with
-//! `RᵀR` and `Rᵀc` those of the stacked rows: the same `R`, up to row
-//! signs, as the dense QR's wherever that `R` is unique (full rank). Every
-//! row has at most three nonzero coefficients, which `R J_ℓ` uses too.
+//! The result is at most six rows `R`, `c` with `RᵀR` and `Rᵀc` those of
+//! the stacked rows (so every least-squares solution is the same); where
+//! the rows have full rank, `R` is upper triangular (rows sorted by pivot)
+//! and equals the dense QR's up to row signs. Every row has at most three
+//! nonzero coefficients, which `R J_ℓ` uses too.
 
 use nalgebra::{Vector3, Vector6};
 
