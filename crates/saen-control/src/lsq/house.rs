@@ -6,7 +6,8 @@
 
 /// `Σ a_i b_i` over the shorter of the two, in four independent partial
 /// sums: a single running sum waits one add latency per element, which is
-/// what bounded the per-link reduction's long column dot products.
+/// what bounded the (then dense) per-link reduction's long column dot
+/// products.
 #[inline(always)]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
