@@ -44,6 +44,7 @@ pub mod joint;
 pub mod limits;
 pub mod lsq;
 mod point;
+mod reduce;
 pub mod reference;
 mod report;
 pub mod rotation;
