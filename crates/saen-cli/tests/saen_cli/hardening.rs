@@ -278,21 +278,26 @@ fn records(bytes: &[u8]) -> Vec<(usize, u8)> {
     out
 }
 
-#[test]
-fn issue_15_plot_of_a_record_with_a_corrupt_length_is_an_error_not_a_panic_or_an_abort() {
-    let dir = tempfile::tempdir().unwrap();
-    let rec = dir.path().join("run.mcap");
+/// Records `until` seconds of the shipped press example at `path`.
+fn record_press(path: &std::path::Path, until: &str) {
     let task = format!("{ROOT}/examples/tasks/press.toml");
     let run = saen(&[
         "run",
         &task,
         "--quiet",
         "--until",
-        "0.5",
+        until,
         "--record",
-        rec.to_str().unwrap(),
+        path.to_str().unwrap(),
     ]);
     assert_eq!(run.code, 0, "{}", run.stderr);
+}
+
+#[test]
+fn issue_15_plot_of_a_record_with_a_corrupt_length_is_an_error_not_a_panic_or_an_abort() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("run.mcap");
+    record_press(&rec, "0.5");
     let good = std::fs::read(&rec).unwrap();
     let recs = records(&good);
     let (header, _) = recs[0];
@@ -368,17 +373,7 @@ fn issue_15_plot_of_a_record_whose_messages_do_not_decode_says_so() {
     // and an empty payload: the plots would be empty, without a word.
     let dir = tempfile::tempdir().unwrap();
     let real = dir.path().join("real.mcap");
-    let task = format!("{ROOT}/examples/tasks/press.toml");
-    let run = saen(&[
-        "run",
-        &task,
-        "--quiet",
-        "--until",
-        "0.1",
-        "--record",
-        real.to_str().unwrap(),
-    ]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
+    record_press(&real, "0.1");
     let rec = dir.path().join("strings.mcap");
     let mut w = mcap::Writer::new(std::fs::File::create(&rec).unwrap()).unwrap();
     // The real run's metadata (its header, robot, end), none of its messages.
