@@ -15,7 +15,7 @@ use saen_session::{
     CycleView, Observer, ObserverError, Recording, SessionEnd, SessionOptions, StopFlag, Watched,
     run_session,
 };
-use saen_sim::{Scenario, ScenarioError, Sim, SimConfig, SimPlant};
+use saen_sim::{MetricChanges, Scenario, ScenarioError, Sim, SimConfig, SimPlant};
 use saen_task::plant::Plant;
 use saen_task::runner::{RunEnd, Runner, RunnerOptions};
 use saen_touch::SensorConfig;
@@ -74,7 +74,7 @@ struct PyObserver {
     watched: Watched,
     recording: Option<Recording>,
     objects_every: u64,
-    metrics: Vec<(String, f64)>,
+    metrics: MetricChanges,
     metric_history: Vec<(f64, String, f64)>,
     slot: ErrorSlot,
     stop: StopFlag,
@@ -97,26 +97,14 @@ impl PyObserver {
 
     /// Keeps each metric's last value; a change goes to the history and the record.
     fn metrics(&mut self, t: f64, sim: &Sim) -> Result<(), RecordError> {
-        for (name, value) in sim.metrics() {
-            let changed = match self.metrics.iter_mut().find(|(n, _)| n == name) {
-                Some((_, v)) if *v == value || (v.is_nan() && value.is_nan()) => false,
-                Some((_, v)) => {
-                    *v = value;
-                    true
-                }
-                None => {
-                    self.metrics.push((name.to_string(), value));
-                    true
-                }
-            };
-            if changed {
-                self.metric_history.push((t, name.to_string(), value));
-                if let Some(rec) = self.recording.as_mut().and_then(Recording::recorder_mut) {
-                    rec.metric(t, name, value)?;
-                }
+        let (history, recording) = (&mut self.metric_history, &mut self.recording);
+        self.metrics.update(t, sim, |t, name, value| {
+            history.push((t, name.to_string(), value));
+            match recording.as_mut().and_then(Recording::recorder_mut) {
+                Some(rec) => rec.metric(t, name, value),
+                None => Ok(()),
             }
-        }
-        Ok(())
+        })
     }
 }
 
@@ -305,7 +293,7 @@ pub fn run(
         watched,
         recording,
         objects_every,
-        metrics: Vec::new(),
+        metrics: MetricChanges::default(),
         metric_history: Vec::new(),
         slot: slot.clone(),
         stop: options.stop.clone(),
@@ -383,7 +371,7 @@ fn finish(
     summary.set_item("saturated_cycles", st.saturated_cycles)?;
     summary.set_item("conflicts", st.conflicts)?;
     let metrics = PyDict::new(py);
-    for (n, v) in &last_metrics {
+    for (n, v) in last_metrics.last() {
         metrics.set_item(n, v)?;
     }
     let (n, dof, nw) = (ch.t.len(), runner.q().len(), watched.names.len());

@@ -5,52 +5,18 @@
 use saen_record::{ContactSample, OperatorEvent, RecordConfig};
 use saen_session::{CycleView, Observer, ObserverError, Plant, Recording, SessionEnd};
 use saen_sim::sweep::{OutcomeJudge, Outcomes};
-use saen_sim::{Sim, SimPlant};
+use saen_sim::{MetricChanges, Sim, SimPlant};
 
 use super::scan::{Seen, SeenScan};
 
 const WHO: &str = "run record";
 
-/// The scenario's metrics (`[[metrics]]` in the scenario file), each recorded when it
-/// changes.
-#[derive(Default)]
-pub struct Metrics {
-    pub last: Vec<(String, f64)>,
-}
-
-impl Metrics {
-    /// Reads the metrics and reports those that changed through `emit`.
-    fn update<E>(
-        &mut self,
-        t: f64,
-        sim: &Sim,
-        mut emit: impl FnMut(f64, &str, f64) -> Result<(), E>,
-    ) -> Result<(), E> {
-        for (name, value) in sim.metrics() {
-            let changed = match self.last.iter_mut().find(|(n, _)| n == name) {
-                Some((_, v)) if *v == value || (v.is_nan() && value.is_nan()) => false,
-                Some((_, v)) => {
-                    *v = value;
-                    true
-                }
-                None => {
-                    self.last.push((name.to_string(), value));
-                    true
-                }
-            };
-            if changed {
-                emit(t, name, value)?;
-            }
-        }
-        Ok(())
-    }
-}
-
 /// The simulator's observer: per cycle, the scenario bodies (decimated) before the
 /// [`Recording`]'s cycle, then the metrics that changed.
 pub struct SimObserver {
     pub recording: Option<Recording>,
-    pub metrics: Metrics,
+    /// The scenario's metrics, each recorded when it changes.
+    pub metrics: MetricChanges,
     objects_every: u64,
     /// Operator steps already written to `/saen/operator`.
     operator_written: usize,
@@ -66,7 +32,7 @@ impl SimObserver {
     pub fn new(recording: Option<Recording>, judge: OutcomeJudge) -> Self {
         Self {
             recording,
-            metrics: Metrics::default(),
+            metrics: MetricChanges::default(),
             objects_every: u64::from(RecordConfig::default().transforms_every.max(1)),
             operator_written: 0,
             judge,

@@ -123,7 +123,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         saen_session::summary::text(
             &runner,
             &end,
-            &sim_observer.metrics.last,
+            sim_observer.metrics.last(),
             &saen_sim::contact_summary(&plant.plant),
             "simulated"
         )
